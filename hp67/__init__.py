@@ -5,7 +5,7 @@ display and the state in ``calc.m``), :mod:`hp67.card` (text cards and
 listings) and :mod:`hp67.ops` (the instruction table).
 """
 
-from .keyboard import Calculator
+from .core.keyboard import Calculator
 
 __all__ = ["Calculator"]
 __version__ = "0.1.0"

@@ -1,5 +1,5 @@
 """``python -m hp67``."""
 
-from .cli import main
+from .interfaces.cli import main
 
 raise SystemExit(main())

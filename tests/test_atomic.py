@@ -1,6 +1,6 @@
 """No data loss (issue 9): card, data-card and saved-state writes are atomic.
 
-Every writer goes through :func:`hp67.card.atomic_write`: the text goes to a
+Every writer goes through :func:`hp67.cards.card.atomic_write`: the text goes to a
 temporary file in the same folder, is flushed and fsynced, then renamed over
 the old file.  A write that fails at any point -- part way through the data,
 at the fsync, at the rename, or on Ctrl-C -- leaves the old file as it was and
@@ -19,11 +19,11 @@ from pathlib import Path
 
 import pytest
 
-from hp67 import card as cardmod
-from hp67.cardreader import CardSlot
-from hp67.keyboard import Calculator
-from hp67.runner import load_into
-from hp67.vm import Machine
+from hp67.cards import card as cardmod
+from hp67.cards.cardreader import CardSlot
+from hp67.cards.runner import load_into
+from hp67.core.keyboard import Calculator
+from hp67.core.vm import Machine
 
 ROOT = Path(__file__).resolve().parent.parent
 OLD = "format: hp67-card 1\ntitle: the old card\n\n001  LBL A  31 25 11\n002  RTN  35 22\n"
@@ -151,7 +151,7 @@ def test_process_killed_before_the_rename_keeps_the_old_file(old_file):
     # only a hidden temporary file '.card.hp67.*.tmp' can remain.
     code = (
         "import os, sys\n"
-        "from hp67 import card\n"
+        "from hp67.cards import card\n"
         "os.fsync = lambda fd: os._exit(9)\n"
         f"card.atomic_write(sys.argv[1], {NEW_TEXT!r})\n"
     )
@@ -223,7 +223,7 @@ def test_w_data_card_write_is_atomic(old_data_card, monkeypatch):
     assert listing(old_file.parent) == [old_file.name]
 
 
-repl = pytest.importorskip("hp67.repl")
+repl = pytest.importorskip("hp67.interfaces.repl")
 
 
 def make_repl():

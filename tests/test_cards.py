@@ -6,10 +6,12 @@ from pathlib import Path
 
 import pytest
 
-from hp67 import Calculator, card, cli
-from hp67.cardreader import CardSlot
-from hp67.errors import CardError
-from hp67.runner import load_data, load_into
+from hp67 import Calculator
+from hp67.cards import card
+from hp67.cards.cardreader import CardSlot
+from hp67.cards.runner import load_data, load_into
+from hp67.core.errors import CardError
+from hp67.interfaces import cli
 
 ROOT = Path(__file__).resolve().parent.parent
 CARDS = sorted((ROOT / "cards").glob("*.hp67"))

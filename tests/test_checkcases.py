@@ -6,8 +6,9 @@ from pathlib import Path
 
 import pytest
 
-from hp67 import card, checkcases
-from hp67.paths import cards_dir
+from hp67.cards import card
+from hp67.cards.paths import cards_dir
+from hp67.studies import checkcases
 
 ROOT = Path(__file__).resolve().parent.parent
 PROGRAMS = sorted((ROOT / "programs").glob("program[0-9]*.toml"))

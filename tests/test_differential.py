@@ -10,8 +10,9 @@ and a program's does not; a result that overflows halts a running program.
 from hypothesis import assume, given
 from hypothesis import strategies as st
 
-from hp67 import Calculator, ops
-from hp67.repl import keyable, keys_for
+from hp67 import Calculator
+from hp67.core import ops
+from hp67.interfaces.repl import keyable, keys_for
 
 EXCLUDED_FAMILIES = {"LBL", "GTO", "GSB", "RTN", "R/S", "test", "DSZ", "ISZ", "F?", "W/DATA", "MERGE"}
 STRAIGHT = [r for r in ops.PROGRAMMABLE

@@ -13,9 +13,9 @@ from decimal import Decimal, localcontext
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from hp67 import explog, hms, trig
-from hp67 import internal as W
-from hp67 import number as N
+from hp67.core import explog, hms, trig
+from hp67.core import internal as W
+from hp67.core import number as N
 
 MANT13 = st.integers(min_value=10**12, max_value=10**13 - 1)
 EXP = st.integers(min_value=-99, max_value=99)

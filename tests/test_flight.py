@@ -1,4 +1,4 @@
-"""FLIGHT.toml loading (hp67.flight) and register placement for programs 1 and 2.
+"""FLIGHT.toml loading (hp67.studies.flight) and register placement for programs 1 and 2.
 
 The register columns below are appendix G's "Input storage" columns of the
 program 1 and program 2 check cases, as printed (with the storage maps of
@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import pytest
 
-from hp67 import flight as F
-from hp67 import reference as ref
+from hp67.studies import flight as F
+from hp67.studies import reference as ref
 
 # Appendix G, check case for program 1: input storage.
 PROGRAM1_REGISTERS = {
@@ -210,7 +210,7 @@ def test_registers_need_the_programs_inputs():
 
 
 def test_flight_input_error_is_an_input_error():
-    from hp67.errors import InputError
+    from hp67.core.errors import InputError
 
     err = F.FlightInputError("U_ss", "must be positive, not -1.0", file="f.toml", line=3)
     assert isinstance(err, InputError)

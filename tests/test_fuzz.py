@@ -26,15 +26,15 @@ import pytest
 from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 
-from hp67 import card as cardmod
-from hp67 import display as disp
-from hp67 import number as N
-from hp67 import ops
-from hp67.errors import CardError
-from hp67.keyboard import TOKENS, Calculator
-from hp67.runner import load_into
-from hp67.state import N_STEPS
-from hp67.vm import CARD, ERROR, LIMIT, STOPPED, Machine
+from hp67.cards import card as cardmod
+from hp67.cards.runner import load_into
+from hp67.core import display as disp
+from hp67.core import number as N
+from hp67.core import ops
+from hp67.core.errors import CardError
+from hp67.core.keyboard import TOKENS, Calculator
+from hp67.core.state import N_STEPS
+from hp67.core.vm import CARD, ERROR, LIMIT, STOPPED, Machine
 
 # --- profiles -----------------------------------------------------------------------
 

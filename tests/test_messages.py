@@ -22,12 +22,12 @@ from pathlib import Path
 
 import pytest
 
-from hp67 import card as cardmod
-from hp67 import cli
-from hp67.keyboard import Calculator
-from hp67.runner import TIMEOUT, load_into, press_all
-from hp67.state import N_STEPS
-from hp67.vm import INTERRUPTED, LIMIT, Machine
+from hp67.cards import card as cardmod
+from hp67.cards.runner import TIMEOUT, load_into, press_all
+from hp67.core.keyboard import Calculator
+from hp67.core.state import N_STEPS
+from hp67.core.vm import INTERRUPTED, LIMIT, Machine
+from hp67.interfaces import cli
 
 ROOT = Path(__file__).resolve().parent.parent
 HEAD = "format: hp67-card 1\n\n"
@@ -383,9 +383,9 @@ def test_runaway_stops_the_remaining_key_sequences(capsys, tmp_path):
 
 
 def test_keys_reports_a_runaway(capsys, tmp_path, monkeypatch):
-    import hp67.keyboard
+    import hp67.core.keyboard
 
-    monkeypatch.setattr(hp67.keyboard, "DEFAULT_MAX_STEPS", 3000)
+    monkeypatch.setattr(hp67.core.keyboard, "DEFAULT_MAX_STEPS", 3000)
     prog = write(tmp_path, "loop.hp67", LOOP)
     rc, out, err = run_cli(capsys, "keys", "--card", prog, "A")
     assert rc == 3

@@ -11,8 +11,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from hp67 import cli, flight, procedures, reference
-from hp67.errors import InputError
+from hp67.core.errors import InputError
+from hp67.interfaces import cli
+from hp67.studies import flight, procedures, reference
 
 ROOT = Path(__file__).resolve().parent.parent
 

@@ -6,8 +6,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from hp67 import Calculator
-from hp67 import display as disp
-from hp67 import number as N
+from hp67.core import display as disp
+from hp67.core import number as N
 
 EXACT = Context(prec=400, Emax=10**6, Emin=-10**6)
 

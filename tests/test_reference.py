@@ -1,4 +1,4 @@
-"""The float64 reference (hp67.reference) against TM-78678 appendix G.
+"""The float64 reference (hp67.studies.reference) against TM-78678 appendix G.
 
 Every expected value below is copied from the paper (appendix G, with the
 November 1978 errata for program 1).  Comparison rule, unless a test says
@@ -26,7 +26,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from hp67 import reference as ref
+from hp67.studies import reference as ref
 
 
 def printed(value: float, paper: str) -> str:

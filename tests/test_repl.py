@@ -23,10 +23,10 @@ from pathlib import Path
 import pytest
 
 from hp67 import Calculator
-from hp67 import card as cardmod
-from hp67.keyboard import KEY_CODES
-from hp67.ops import TABLE
-from hp67.repl import Repl, calc_from_state, parse_items, state_dict
+from hp67.cards import card as cardmod
+from hp67.core.keyboard import KEY_CODES
+from hp67.core.ops import TABLE
+from hp67.interfaces.repl import Repl, calc_from_state, parse_items, state_dict
 
 ROOT = Path(__file__).resolve().parent.parent
 CARD4 = ROOT / "cards" / "program4.hp67"
@@ -352,7 +352,7 @@ def test_restore_of_a_bad_state_keeps_the_current_one(tmp_path):
                "exp_negative": False, "ndigits": 1}, "bad digit entry"),
 ])
 def test_state_json_is_validated(field, value, message):
-    from hp67.errors import InputError
+    from hp67.core.errors import InputError
 
     d = state_dict(Calculator())
     d[field] = value
@@ -480,7 +480,7 @@ def term():
 
 def _ascii(mnemonic: str) -> str:
     """An ASCII spelling from the table (x≷y -> x<>y), so the terminal test types plain keys."""
-    from hp67.ops import lookup_mnemonic
+    from hp67.core.ops import lookup_mnemonic
 
     if mnemonic.isascii():
         return mnemonic
@@ -565,7 +565,7 @@ def test_an_unreadable_autosave_is_kept_aside(tmp_path, monkeypatch):
     import argparse
     import io
 
-    from hp67 import repl as replmod
+    from hp67.interfaces import repl as replmod
 
     state = tmp_path / "state.json"
     state.write_text("garbage{", encoding="utf-8")

@@ -1,6 +1,7 @@
 """Invariants of the instruction table (the single source of truth)."""
 
-from hp67 import card, ops
+from hp67.cards import card
+from hp67.core import ops
 
 
 def test_no_duplicate_codes_or_names():
@@ -59,7 +60,8 @@ def test_lift_effects_follow_the_facts_sheet():
 def test_instruction_docs_are_generated_from_the_table():
     from pathlib import Path
 
-    from hp67 import docgen
+    from hp67.interfaces import docgen
 
     doc = Path(__file__).resolve().parent.parent / "docs" / "instructions.md"
-    assert doc.read_text(encoding="utf-8") == docgen.markdown(), "run: python -m hp67.docgen > docs/instructions.md"
+    assert doc.read_text(encoding="utf-8") == docgen.markdown(), \
+        "run: python -m hp67.interfaces.docgen > docs/instructions.md"

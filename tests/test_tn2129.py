@@ -1,4 +1,4 @@
-"""NACA TN 2129 (Murray & Grant 1950): hp67.tn2129 against the paper.
+"""NACA TN 2129 (Murray & Grant 1950): hp67.studies.tn2129 against the paper.
 
 Every expected value comes from programs/tn2129.toml, i.e. from the paper's
 printed tables (strings with the paper's digits). Tolerances are "one half
@@ -18,7 +18,7 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from hp67 import tn2129 as tn
+from hp67.studies import tn2129 as tn
 
 DATA = tn.load_data()
 CASES = list(DATA["cases"])

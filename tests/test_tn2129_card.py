@@ -3,7 +3,7 @@
 The card computes the stability quartic A-E and Routh's discriminant R from
 table I inputs with 10-digit HP-67 arithmetic; programs 4 and 5 of
 TM-78678, loaded afterwards, give the roots and the period and damping.
-Expected values come from the float64 numpy implementation (hp67.tn2129)
+Expected values come from the float64 numpy implementation (hp67.studies.tn2129)
 and from the paper's printed tables (programs/tn2129.toml, misprints
 corrected there), never from what the emulator printed.
 
@@ -43,14 +43,14 @@ from decimal import Decimal
 import numpy as np
 import pytest
 
-from hp67 import card as cardmod
-from hp67 import tn2129 as tn
-from hp67 import tn2129_run as run
-from hp67.cli import main
-from hp67.keyboard import Calculator
-from hp67.paths import cards_dir
-from hp67.runner import load_into
-from hp67.state import REG_INDEX
+from hp67.cards import card as cardmod
+from hp67.cards.paths import cards_dir
+from hp67.cards.runner import load_into
+from hp67.core.keyboard import Calculator
+from hp67.core.state import REG_INDEX
+from hp67.interfaces.cli import main
+from hp67.studies import tn2129 as tn
+from hp67.studies import tn2129_run as run
 
 CARD = cards_dir() / "tn2129.hp67"
 DATA = tn.load_data()

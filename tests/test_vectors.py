@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from hp67 import vectors
+from hp67.core import vectors
 
 VECTORS = Path(__file__).resolve().parent / "vectors"
 

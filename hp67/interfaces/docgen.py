@@ -5,7 +5,7 @@
 
 from __future__ import annotations
 
-from . import ops
+from ..core import ops
 
 _LIFT = {True: "enables", False: "disables", None: "neutral"}
 

@@ -15,10 +15,10 @@ from dataclasses import dataclass, field
 from decimal import Decimal
 from pathlib import Path
 
-from . import number as N
-from .errors import CardError
-from .ops import Instruction, lookup_codes, lookup_mnemonic
-from .state import N_STEPS, REG_INDEX, REG_NAMES
+from ..core import number as N
+from ..core.errors import CardError
+from ..core.ops import Instruction, lookup_codes, lookup_mnemonic
+from ..core.state import N_STEPS, REG_INDEX, REG_NAMES
 
 FORMAT = "hp67-card 1"
 DATA_FORMAT = "hp67-data 1"
@@ -433,3 +433,12 @@ def from_machine(m, title: str = "") -> Card:
         steps.pop()
     return Card(steps=[Step(i) for i in steps], title=title, fmt=m.fmt, digits=m.digits,
                 angle=m.angle, flags=list(m.flags))
+
+
+def describe_status(card: Card) -> str:
+    """The status a card records, e.g. ``FIX 7  RAD  flags 0 0 0 0``."""
+    disp = f"{card.fmt} {card.digits}" if card.fmt is not None else "user's display"
+    angle = card.angle if card.angle is not None else "user's angle mode"
+    flags = ("flags " + " ".join("1" if f else "0" for f in card.flags)) if card.flags is not None \
+        else "user's flags"
+    return f"{disp}  {angle}  {flags}"

@@ -8,10 +8,10 @@ import sys
 import time
 from collections.abc import Callable
 
-from . import number as N
-from .card import parse
-from .keyboard import Calculator
-from .runner import load_into
+from ..cards.card import parse
+from ..cards.runner import load_into
+from ..core import number as N
+from ..core.keyboard import Calculator
 
 LOOP = """format: hp67-card 1
 title: tight loop
@@ -68,7 +68,7 @@ def _mixed_setup(calc: Calculator) -> None:
 
 
 def _appendix_g() -> int:
-    from .checkcases import run_all
+    from ..studies.checkcases import run_all
 
     results = run_all()
     assert all(r.ok for r in results)
@@ -76,7 +76,7 @@ def _appendix_g() -> int:
 
 
 def _sweep() -> int:
-    from .procedures import bench_sweep
+    from ..studies.procedures import bench_sweep
 
     return bench_sweep(1000)
 

@@ -14,12 +14,12 @@ from dataclasses import dataclass, field
 from decimal import ROUND_HALF_UP, Decimal
 from pathlib import Path
 
-from . import card as cardmod
-from .errors import InputError
-from .keyboard import Calculator
-from .paths import cards_dir, programs_dir
-from .runner import load_into, parse_assignment, press_all, store
-from .state import REG_INDEX
+from ..cards import card as cardmod
+from ..cards.paths import cards_dir, programs_dir
+from ..cards.runner import load_into, parse_assignment, press_all, store
+from ..core.errors import InputError
+from ..core.keyboard import Calculator
+from ..core.state import REG_INDEX
 
 _TAPE = re.compile(r"^tape\[(\d+)\]$")
 

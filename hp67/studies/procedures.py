@@ -17,13 +17,13 @@ from dataclasses import dataclass, field
 from decimal import Decimal
 from functools import cache
 
-from . import card as cardmod
+from ..cards import card as cardmod
+from ..cards.paths import cards_dir
+from ..cards.runner import load_into, parse_assignment, store
+from ..core.errors import InputError
+from ..core.keyboard import Calculator
 from . import flight as flightmod
 from . import reference
-from .errors import InputError
-from .keyboard import Calculator
-from .paths import cards_dir
-from .runner import load_into, parse_assignment, store
 
 MAX_STEPS = 2_000_000
 

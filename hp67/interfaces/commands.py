@@ -11,7 +11,7 @@ def _out(text: str = "") -> None:
 
 
 def cmd_check(args: argparse.Namespace) -> int:
-    from .checkcases import run_all
+    from ..studies.checkcases import run_all
 
     results = run_all()
     rows = []
@@ -68,7 +68,7 @@ def _write_table(rows: list[dict], path: str, kind: str) -> None:
     import io
     import json
 
-    from .card import atomic_write
+    from ..cards.card import atomic_write
 
     if kind == "json":
         text = json.dumps(rows, indent=1, default=str) + "\n"
@@ -90,7 +90,7 @@ def _write_table(rows: list[dict], path: str, kind: str) -> None:
 
 
 def cmd_procedure(args: argparse.Namespace) -> int:
-    from . import flight, procedures
+    from ..studies import flight, procedures
 
     kind = args.command
     if args.template:
@@ -99,7 +99,7 @@ def cmd_procedure(args: argparse.Namespace) -> int:
     if args.flight:
         f = flight.load_flight(args.flight)
         if f.get("kind") not in (kind, "both"):
-            from .errors import InputError
+            from ..core.errors import InputError
 
             raise InputError(f"kind = {f.get('kind')!r}, but this is the {kind} procedure",
                              file=args.flight)
@@ -118,7 +118,7 @@ def cmd_procedure(args: argparse.Namespace) -> int:
     res = run(f)
     if args.json:
 
-        from .number import to_vector
+        from ..core.number import to_vector
 
         data = procedures.summary(res)
         data["pairs"] = [{k: (to_vector(v) if hasattr(v, "as_tuple") else
@@ -131,7 +131,7 @@ def cmd_procedure(args: argparse.Namespace) -> int:
 
 
 def cmd_tn2129(args: argparse.Namespace) -> int:
-    from .tn2129_run import cmd
+    from ..studies.tn2129_run import cmd
 
     return cmd(args)
 

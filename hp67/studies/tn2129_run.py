@@ -34,13 +34,13 @@ import sys
 from decimal import Decimal
 from functools import cache
 
-from . import card as cardmod
+from ..cards import card as cardmod
+from ..cards.paths import cards_dir
+from ..cards.runner import load_into, parse_assignment, store
+from ..core.errors import InputError
+from ..core.keyboard import Calculator
+from ..core.state import REG_INDEX
 from . import tn2129 as tn
-from .errors import InputError
-from .keyboard import Calculator
-from .paths import cards_dir
-from .runner import load_into, parse_assignment, store
-from .state import REG_INDEX
 
 CARD = "tn2129.hp67"
 

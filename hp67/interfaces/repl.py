@@ -32,14 +32,14 @@ from dataclasses import dataclass
 from decimal import Decimal, InvalidOperation
 from pathlib import Path
 
-from . import card as cardmod
-from . import ops
-from .errors import InputError
-from .keyboard import F_KEYS, G_KEYS, H_KEYS, KEY_CODES, PLAIN, SWITCH, TOKENS, Calculator
-from .number import to_vector
-from .ops import BY_CODES, BY_NAME, BY_NAME_EXACT, TABLE, Instruction, lookup_mnemonic
-from .state import N_STEPS, REG_INDEX, REG_NAMES, Entry
-from .vm import CARD, ERROR, INTERRUPTED, LIMIT
+from ..cards import card as cardmod
+from ..core import ops
+from ..core.errors import InputError
+from ..core.keyboard import F_KEYS, G_KEYS, H_KEYS, KEY_CODES, PLAIN, SWITCH, TOKENS, Calculator
+from ..core.number import to_vector
+from ..core.ops import BY_CODES, BY_NAME, BY_NAME_EXACT, TABLE, Instruction, lookup_mnemonic
+from ..core.state import N_STEPS, REG_INDEX, REG_NAMES, Entry
+from ..core.vm import CARD, ERROR, INTERRUPTED, LIMIT
 
 STATE_FORMAT = "hp67-state 1"
 DEFAULT_STATE = Path("~/.hp67/state.json")
@@ -832,7 +832,7 @@ class Repl(cmd.Cmd):
 
     def do_set(self, arg: str) -> None:
         """set REG=VALUE ...: store values directly (R0-R9, S0-S9, A-E, I, X Y Z T)."""
-        from .runner import parse_assignment, store
+        from ..cards.runner import parse_assignment, store
 
         if not arg.strip():
             raise InputError("set REG=VALUE, e.g. set R0=1.5 I=20")
@@ -870,8 +870,8 @@ class Repl(cmd.Cmd):
 
     def do_read(self, arg: str) -> None:
         """read FILE: read a program card, a data card or a key-code listing."""
-        from .paths import find_card
-        from .runner import load_data, load_into
+        from ..cards.paths import find_card
+        from ..cards.runner import load_data, load_into
 
         path = _need_arg(arg, "read FILE")
         c = cardmod.load(find_card(path))
@@ -883,15 +883,14 @@ class Repl(cmd.Cmd):
             self.calc.pending = ()
             self.card = c
             self.program_number = _program_number(Path(c.path))
-            from .cli import describe_status
 
-            self.out(f"read program card {path}: {len(c.steps)} steps, {describe_status(c)}"
+            self.out(f"read program card {path}: {len(c.steps)} steps, {cardmod.describe_status(c)}"
                      + (f" - {c.title}" if c.title else ""))
         self.show()
 
     def do_load(self, arg: str) -> None:
         """load programN: load cards/programN.hp67 with its modes (for check)."""
-        from .paths import cards_dir
+        from ..cards.paths import cards_dir
 
         name = _need_arg(arg, "load programN")
         if name.isdigit():
@@ -930,10 +929,10 @@ class Repl(cmd.Cmd):
 
     def do_merge(self, arg: str) -> None:
         """merge FILE: a program card's steps after the current step; a data card's registers."""
-        from .paths import find_card
+        from ..cards.paths import find_card
 
         path = _need_arg(arg, "merge FILE (type MERGE for the instruction)")
-        from .cardreader import CardSlot
+        from ..cards.cardreader import CardSlot
 
         slot = CardSlot(find_card(path))
         slot.merge(self.calc.m)
@@ -943,8 +942,8 @@ class Repl(cmd.Cmd):
 
     def do_check(self, arg: str) -> None:
         """check [N]: run program N's appendix G check cases on program memory; paper vs hp67."""
-        from .checkcases import load_program_data, program_files, run_case
-        from .paths import cards_dir
+        from ..cards.paths import cards_dir
+        from ..studies.checkcases import load_program_data, program_files, run_case
 
         number = int(arg) if arg.strip().isdigit() else self.program_number
         if number is None:
@@ -1048,7 +1047,7 @@ class Repl(cmd.Cmd):
             if cmd_ in FILE_COMMANDS:
                 return _complete_path(text)
             if cmd_ == "load":
-                from .paths import cards_dir
+                from ..cards.paths import cards_dir
                 cands = sorted(p.stem for p in cards_dir().glob("*.hp67"))
             elif cmd_ in ("trace", "panel"):
                 cands = ["on", "off"]

@@ -15,9 +15,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from ..core import number as N
+from ..core.state import I_REG, N_STEPS, REG_INDEX, REG_NAMES
 from . import card as cardmod
-from . import number as N
-from .state import I_REG, N_STEPS, REG_INDEX, REG_NAMES
 
 
 class CardSlot:

@@ -5,15 +5,15 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-_HERE = Path(__file__).resolve().parent
+_CHECKOUT = Path(__file__).resolve().parents[2]  # hp67/cards/paths.py -> checkout
 
 
 def data_root() -> Path:
     """The folder holding ``cards/`` and ``programs/``."""
-    for base in (_HERE.parent, Path(sys.prefix) / "share" / "hp67"):
+    for base in (_CHECKOUT, Path(sys.prefix) / "share" / "hp67"):
         if (base / "cards").is_dir() and (base / "programs").is_dir():
             return base
-    return _HERE.parent
+    return _CHECKOUT
 
 
 def cards_dir() -> Path:

@@ -95,13 +95,8 @@ LN2 = math.log(2.0)
 
 def default_data_path() -> Path:
     """programs/tn2129.toml of the checkout, else of an installed share/hp67."""
-    import sys
-    here = Path(__file__).resolve().parent
-    for base in (here.parent, Path(sys.prefix) / "share" / "hp67"):
-        cand = base / "programs" / "tn2129.toml"
-        if cand.is_file():
-            return cand
-    return here.parent / "programs" / "tn2129.toml"
+    from ..cards.paths import programs_dir
+    return programs_dir() / "tn2129.toml"
 
 
 def load_data(path=None) -> dict:

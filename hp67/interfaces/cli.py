@@ -14,13 +14,13 @@ import time
 from collections.abc import Sequence
 from pathlib import Path
 
-from . import card as cardmod
-from . import vectors
-from .errors import InputError
-from .keyboard import Calculator
-from .number import to_vector
-from .state import REG_NAMES
-from .vm import ERROR, INTERRUPTED, LIMIT
+from ..cards import card as cardmod
+from ..core import vectors
+from ..core.errors import InputError
+from ..core.keyboard import Calculator
+from ..core.number import to_vector
+from ..core.state import REG_NAMES
+from ..core.vm import ERROR, INTERRUPTED, LIMIT
 
 
 def _out(text: str = "") -> None:
@@ -35,12 +35,12 @@ def _err(text: str) -> None:
 
 
 def cmd_keys(args: argparse.Namespace) -> int:
-    from .runner import key_tokens, load_into
+    from ..cards.runner import key_tokens, load_into
 
     key_tokens(" ".join(args.tokens))  # bad keys are reported before any card is read
     calc = Calculator()
     if args.card:
-        from .paths import find_card
+        from ..cards.paths import find_card
 
         load_into(calc, cardmod.load_program(find_card(args.card)))
     status = _press(calc, [" ".join(args.tokens)], max_steps=calc.max_steps, timeout=None)
@@ -58,7 +58,7 @@ def _press(calc: Calculator, presses: list[str], *, max_steps: int | None,
     The first Ctrl-C stops the program cleanly (on a program step, state kept);
     a second one, should the first go unanswered, aborts.
     """
-    from .runner import TIMEOUT, press_all
+    from ..cards.runner import TIMEOUT, press_all
 
     m = calc.m
     hit = []
@@ -151,8 +151,8 @@ def _print_state(calc: Calculator) -> None:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from .paths import find_card
-    from .runner import load_data, load_into, parse_assignment, store
+    from ..cards.paths import find_card
+    from ..cards.runner import load_data, load_into, parse_assignment, store
 
     if args.max_steps < 1:
         raise InputError(f"bad --max-steps {args.max_steps}: expected a whole number >= 1")
@@ -172,7 +172,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         store(calc, name, v)
     m = calc.m
     if args.slot:
-        from .cardreader import CardSlot
+        from ..cards.cardreader import CardSlot
 
         slot = CardSlot(args.slot)
         slot.attach(m)
@@ -209,7 +209,7 @@ def cmd_run(args: argparse.Namespace) -> int:
 
 
 def cmd_list(args: argparse.Namespace) -> int:
-    from .paths import find_card
+    from ..cards.paths import find_card
 
     card = cardmod.load_program(find_card(args.card))
     if args.codes:
@@ -220,22 +220,13 @@ def cmd_list(args: argparse.Namespace) -> int:
         return 0
     if card.title:
         _out(card.title)
-    _out(describe_status(card) + f"  {len(card.steps)} steps")
+    _out(cardmod.describe_status(card) + f"  {len(card.steps)} steps")
     for i, st in enumerate(card.steps, 1):
         line = f"{i:03d}  {st.ins.code_text:>8s}   {st.ins.mnemonic:<10s}"
         if st.comment:
             line += f"  {st.comment}"
         _out(line.rstrip())
     return 0
-
-
-def describe_status(card: cardmod.Card) -> str:
-    """The status a card records, e.g. ``FIX 7  RAD  flags 0 0 0 0``."""
-    disp = f"{card.fmt} {card.digits}" if card.fmt is not None else "user's display"
-    angle = card.angle if card.angle is not None else "user's angle mode"
-    flags = ("flags " + " ".join("1" if f else "0" for f in card.flags)) if card.flags is not None \
-        else "user's flags"
-    return f"{disp}  {angle}  {flags}"
 
 
 # --- the parser ------------------------------------------------------------------------

@@ -6,11 +6,11 @@ import time
 from collections.abc import Callable, Iterable
 from decimal import Decimal
 
+from ..core.errors import InputError
+from ..core.keyboard import KEY_CODES, SWITCH, Calculator
+from ..core.state import REG_INDEX
+from ..core.vm import INTERRUPTED, LIMIT
 from .card import Card, DataCard, number
-from .errors import InputError
-from .keyboard import KEY_CODES, SWITCH, Calculator
-from .state import REG_INDEX
-from .vm import INTERRUPTED, LIMIT
 
 STACK_NAMES = ("X", "Y", "Z", "T")
 

@@ -32,7 +32,7 @@ import tomllib
 from decimal import ROUND_HALF_UP, Decimal
 from pathlib import Path
 
-from .errors import InputError
+from ..core.errors import InputError
 
 __all__ = [
     "FlightInputError",
@@ -134,7 +134,7 @@ def _check_inputs(program: int) -> dict[str, float]:
     """
     import tomllib
 
-    from .paths import programs_dir
+    from ..cards.paths import programs_dir
 
     with open(programs_dir() / f"program{program}.toml", "rb") as fh:
         inputs = tomllib.load(fh)["check"][0]["inputs"]
