@@ -18,17 +18,14 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 from decimal import Decimal
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from . import display as disp
 from . import hms as H
 from . import number as N
 from .errors import CalcError
 from .number import ONE, ZERO
-from .state import I_REG, Entry, TapeItem
-
-if TYPE_CHECKING:  # pragma: no cover
-    from .vm import Machine
+from .state import I_REG, Entry, State, TapeItem
 
 # Outcome codes returned by handlers.
 SKIP = 1  # skip the next step (false test, DSZ/ISZ reaching zero)
@@ -38,7 +35,7 @@ RETURNED = 4  # RTN back to the level an SST of a GSB started from: stop
 
 ENABLE, DISABLE, NEUTRAL = True, False, None
 
-Handler = Callable[["Machine", Any], "int | None"]
+Handler = Callable[[State, Any], "int | None"]
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -81,7 +78,7 @@ def row(mnemonic: str, codes: tuple[int, ...], handler: Handler, arg: Any = None
 # --- stack helpers ----------------------------------------------------------
 
 
-def push(m: Machine, v: Decimal) -> None:
+def push(m: State, v: Decimal) -> None:
     """Put v in X, lifting the stack if lift is enabled."""
     if m.lift:
         m.t = m.z
@@ -91,7 +88,7 @@ def push(m: Machine, v: Decimal) -> None:
 
 
 def unary(f: Callable[[Decimal], Decimal]) -> Handler:
-    def op_unary(m: Machine, _arg: Any) -> None:
+    def op_unary(m: State, _arg: Any) -> None:
         v = f(m.x)
         m.lastx = m.x
         m.x = v
@@ -100,7 +97,7 @@ def unary(f: Callable[[Decimal], Decimal]) -> Handler:
 
 
 def unary_mode(f: Callable[[Decimal, str], Decimal]) -> Handler:
-    def op_unary_mode(m: Machine, _arg: Any) -> None:
+    def op_unary_mode(m: State, _arg: Any) -> None:
         v = f(m.x, m.angle)
         m.lastx = m.x
         m.x = v
@@ -109,7 +106,7 @@ def unary_mode(f: Callable[[Decimal, str], Decimal]) -> Handler:
 
 
 def binary(f: Callable[[Decimal, Decimal], Decimal]) -> Handler:
-    def op_binary(m: Machine, _arg: Any) -> None:
+    def op_binary(m: State, _arg: Any) -> None:
         v = f(m.y, m.x)
         m.lastx = m.x
         m.x = v
@@ -135,7 +132,7 @@ def entry_value(e: Entry) -> Decimal:
     return N.in_range(v)[0]
 
 
-def _start_entry(m: Machine) -> Entry:
+def _start_entry(m: State) -> Entry:
     push(m, ZERO)
     m.lift = True
     e = Entry()
@@ -146,7 +143,7 @@ def _start_entry(m: Machine) -> Entry:
 _DIGIT_VALUES = [Decimal(d) for d in range(10)]
 
 
-def op_digit(m: Machine, d: int) -> None:
+def op_digit(m: State, d: int) -> None:
     """Digit entry: starts a number (lifting if enabled) or extends it."""
     e = m.entry
     if e is None:
@@ -169,7 +166,7 @@ def op_digit(m: Machine, d: int) -> None:
     m.x = entry_value(e)
 
 
-def op_point(m: Machine, _arg: Any) -> None:
+def op_point(m: State, _arg: Any) -> None:
     """Decimal point during digit entry."""
     e = m.entry
     if e is None:
@@ -180,7 +177,7 @@ def op_point(m: Machine, _arg: Any) -> None:
     m.x = entry_value(e)
 
 
-def op_eex(m: Machine, _arg: Any) -> None:
+def op_eex(m: State, _arg: Any) -> None:
     """EEX: start the exponent; a missing or zero mantissa becomes 1."""
     e = m.entry
     if e is None:
@@ -195,7 +192,7 @@ def op_eex(m: Machine, _arg: Any) -> None:
     m.x = entry_value(e)
 
 
-def op_chs(m: Machine, _arg: Any) -> None:
+def op_chs(m: State, _arg: Any) -> None:
     """CHS: negate the mantissa or exponent being keyed, else negate X."""
     e = m.entry
     if e is not None:
@@ -209,7 +206,14 @@ def op_chs(m: Machine, _arg: Any) -> None:
     m.lift = True
 
 
-def entry_display(e: Entry, x: Decimal, m: Machine) -> str:
+def display_value(m: State) -> str:
+    """What the display shows for X: the typed entry, or X in the format."""
+    if m.entry is not None:
+        return entry_display(m.entry, m.x, m)
+    return disp.format_value(m.x, m.fmt, m.digits)
+
+
+def entry_display(e: Entry, x: Decimal, m: State) -> str:
     """The display while a number is keyed (typed form, not the format)."""
     probe = Decimal(e.mantissa) if e.mantissa not in ("", ".") else ZERO
     if e.has_exp:
@@ -226,39 +230,39 @@ def entry_display(e: Entry, x: Decimal, m: Machine) -> str:
 # --- stack operations -------------------------------------------------------
 
 
-def op_enter(m: Machine, _arg: Any) -> None:
+def op_enter(m: State, _arg: Any) -> None:
     """ENTER: copy X into Y, lifting the stack; disables lift."""
     m.t = m.z
     m.z = m.y
     m.y = m.x
 
 
-def op_clx(m: Machine, _arg: Any) -> None:
+def op_clx(m: State, _arg: Any) -> None:
     """CLX: X <- 0; disables lift."""
     m.x = ZERO
 
 
-def op_swap(m: Machine, _arg: Any) -> None:
+def op_swap(m: State, _arg: Any) -> None:
     """x<>y."""
     m.x, m.y = m.y, m.x
 
 
-def op_roll_down(m: Machine, _arg: Any) -> None:
+def op_roll_down(m: State, _arg: Any) -> None:
     """R-down: X <- Y <- Z <- T <- X."""
     m.x, m.y, m.z, m.t = m.y, m.z, m.t, m.x
 
 
-def op_roll_up(m: Machine, _arg: Any) -> None:
+def op_roll_up(m: State, _arg: Any) -> None:
     """R-up: X -> Y -> Z -> T -> X."""
     m.x, m.y, m.z, m.t = m.t, m.x, m.y, m.z
 
 
-def op_lastx(m: Machine, _arg: Any) -> None:
+def op_lastx(m: State, _arg: Any) -> None:
     """LST X: push LAST X."""
     push(m, m.lastx)
 
 
-def op_pi(m: Machine, _arg: Any) -> None:
+def op_pi(m: State, _arg: Any) -> None:
     """pi: push 3.141592654."""
     push(m, N.PI)
 
@@ -266,35 +270,35 @@ def op_pi(m: Machine, _arg: Any) -> None:
 # --- two-result functions ------------------------------------------------------
 
 
-def op_percent(m: Machine, _arg: Any) -> None:
+def op_percent(m: State, _arg: Any) -> None:
     """%: X <- Y*X/100, Y kept."""
     v = N.percent(m.y, m.x)
     m.lastx = m.x
     m.x = v
 
 
-def op_percent_change(m: Machine, _arg: Any) -> None:
+def op_percent_change(m: State, _arg: Any) -> None:
     """%CH: X <- 100*(X-Y)/Y, Y kept."""
     v = N.percent_change(m.y, m.x)
     m.lastx = m.x
     m.x = v
 
 
-def op_to_polar(m: Machine, _arg: Any) -> None:
+def op_to_polar(m: State, _arg: Any) -> None:
     """->P: x in X, y in Y -> r in X, theta in Y."""
     r, th = N.to_polar(m.x, m.y, m.angle)
     m.lastx = m.x
     m.x, m.y = r, th
 
 
-def op_to_rect(m: Machine, _arg: Any) -> None:
+def op_to_rect(m: State, _arg: Any) -> None:
     """->R: r in X, theta in Y -> x in X, y in Y."""
     xx, yy = N.to_rect(m.x, m.y, m.angle)
     m.lastx = m.x
     m.x, m.y = xx, yy
 
 
-def op_rnd(m: Machine, _arg: Any) -> None:
+def op_rnd(m: State, _arg: Any) -> None:
     """RND: round X to the display setting; LAST X <- X."""
     v = disp.round_display(m.x, m.fmt, m.digits)
     m.lastx = m.x
@@ -304,7 +308,7 @@ def op_rnd(m: Machine, _arg: Any) -> None:
 # --- registers ----------------------------------------------------------------
 
 
-def indirect(m: Machine) -> int:
+def indirect(m: State) -> int:
     """Register index picked by int(|I|); 26 or more is an Error."""
     k = N.trunc_abs_int(m.regs[I_REG])
     if k > 25:
@@ -312,22 +316,22 @@ def indirect(m: Machine) -> int:
     return k
 
 
-def op_sto(m: Machine, r: int) -> None:
+def op_sto(m: State, r: int) -> None:
     """STO n: register <- X."""
     m.regs[r] = m.x
 
 
-def op_sto_i(m: Machine, _arg: Any) -> None:
+def op_sto_i(m: State, _arg: Any) -> None:
     """STO (i)."""
     m.regs[indirect(m)] = m.x
 
 
-def op_rcl(m: Machine, r: int) -> None:
+def op_rcl(m: State, r: int) -> None:
     """RCL n: push the register."""
     push(m, m.regs[r])
 
 
-def op_rcl_i(m: Machine, _arg: Any) -> None:
+def op_rcl_i(m: State, _arg: Any) -> None:
     """RCL (i)."""
     push(m, m.regs[indirect(m)])
 
@@ -340,7 +344,7 @@ _ARITH: dict[str, Callable[[Decimal, Decimal], Decimal]] = {
 }
 
 
-def _reg_arith(m: Machine, r: int, op: str) -> None:
+def _reg_arith(m: State, r: int, op: str) -> None:
     a = m.regs[r]
     x = m.x
     if op == "÷" and not x:
@@ -351,38 +355,38 @@ def _reg_arith(m: Machine, r: int, op: str) -> None:
     m.regs[r] = v
 
 
-def op_sto_arith(m: Machine, arg: tuple[str, int]) -> None:
+def op_sto_arith(m: State, arg: tuple[str, int]) -> None:
     """STO+ - x / n: register <- register op X (overflow is an Error)."""
     _reg_arith(m, arg[1], arg[0])
 
 
-def op_sto_arith_i(m: Machine, op: str) -> None:
+def op_sto_arith_i(m: State, op: str) -> None:
     """STO op (i)."""
     _reg_arith(m, indirect(m), op)
 
 
-def op_sto_I(m: Machine, _arg: Any) -> None:
+def op_sto_I(m: State, _arg: Any) -> None:
     """ST I: I <- X."""
     m.regs[I_REG] = m.x
 
 
-def op_rcl_I(m: Machine, _arg: Any) -> None:
+def op_rcl_I(m: State, _arg: Any) -> None:
     """RC I: push I."""
     push(m, m.regs[I_REG])
 
 
-def op_x_exch_I(m: Machine, _arg: Any) -> None:
+def op_x_exch_I(m: State, _arg: Any) -> None:
     """x<>I."""
     m.x, m.regs[I_REG] = m.regs[I_REG], m.x
 
 
-def op_p_exch_s(m: Machine, _arg: Any) -> None:
+def op_p_exch_s(m: State, _arg: Any) -> None:
     """P<>S: swap R0-R9 with S0-S9."""
     r = m.regs
     r[0:10], r[10:20] = r[10:20], r[0:10]
 
 
-def op_cl_reg(m: Machine, _arg: Any) -> None:
+def op_cl_reg(m: State, _arg: Any) -> None:
     """CL REG: clear R0-R9, A-E and I (never S0-S9)."""
     r = m.regs
     for i in range(10):
@@ -391,7 +395,7 @@ def op_cl_reg(m: Machine, _arg: Any) -> None:
         r[i] = ZERO
 
 
-def op_dsz(m: Machine, r: int | None) -> int | None:
+def op_dsz(m: State, r: int | None) -> int | None:
     """DSZ: register - 1; skip the next step if |result| < 1."""
     k = I_REG if r is None else indirect(m)
     v = N.sub(m.regs[k], ONE)
@@ -399,7 +403,7 @@ def op_dsz(m: Machine, r: int | None) -> int | None:
     return SKIP if abs(v) < ONE else None
 
 
-def op_isz(m: Machine, r: int | None) -> int | None:
+def op_isz(m: State, r: int | None) -> int | None:
     """ISZ: register + 1; skip the next step if |result| < 1."""
     k = I_REG if r is None else indirect(m)
     v = N.add(m.regs[k], ONE)
@@ -410,7 +414,7 @@ def op_isz(m: Machine, r: int | None) -> int | None:
 # --- statistics -------------------------------------------------------------
 
 
-def _sigma(m: Machine, sign: int) -> None:
+def _sigma(m: State, sign: int) -> None:
     # The squares and the product are added before the range check: after
     # 1E60 ENTER 1E60 Σ+ Σ- the registers hold -9.999999999E99, not 0 (facts 8.1).
     r = m.regs
@@ -429,17 +433,17 @@ def _sigma(m: Machine, sign: int) -> None:
     m.x = s9
 
 
-def op_sigma_plus(m: Machine, _arg: Any) -> None:
+def op_sigma_plus(m: State, _arg: Any) -> None:
     """Sigma+: accumulate x, x^2, y, y^2, xy, n in S4-S9; X <- n."""
     _sigma(m, 1)
 
 
-def op_sigma_minus(m: Machine, _arg: Any) -> None:
+def op_sigma_minus(m: State, _arg: Any) -> None:
     """Sigma-: remove a point; X <- n."""
     _sigma(m, -1)
 
 
-def op_mean(m: Machine, _arg: Any) -> None:
+def op_mean(m: State, _arg: Any) -> None:
     """x-bar: X <- sum x / n, Y <- sum y / n (no lift)."""
     r = m.regs
     n = r[19]
@@ -458,7 +462,7 @@ def _sdev(sum_sq: Decimal, total: Decimal, n: Decimal) -> Decimal:
     return N.sqrt(q)
 
 
-def op_sdev(m: Machine, _arg: Any) -> None:
+def op_sdev(m: State, _arg: Any) -> None:
     """s: sample standard deviations of x (X) and y (Y)."""
     r = m.regs
     n = r[19]
@@ -470,7 +474,7 @@ def op_sdev(m: Machine, _arg: Any) -> None:
     m.x, m.y = sx, sy
 
 
-def op_rcl_sigma(m: Machine, _arg: Any) -> None:
+def op_rcl_sigma(m: State, _arg: Any) -> None:
     """RCL Sigma+: X <- sum x, Y <- sum y (no lift)."""
     m.lastx = m.x
     m.x, m.y = m.regs[14], m.regs[16]
@@ -479,17 +483,17 @@ def op_rcl_sigma(m: Machine, _arg: Any) -> None:
 # --- display and modes ---------------------------------------------------------
 
 
-def op_fmt(m: Machine, fmt: str) -> None:
+def op_fmt(m: State, fmt: str) -> None:
     """FIX / SCI / ENG: choose the format, keep the digit count."""
     m.fmt = fmt
 
 
-def op_dsp(m: Machine, n: int) -> None:
+def op_dsp(m: State, n: int) -> None:
     """DSP n: digit count."""
     m.digits = n
 
 
-def op_dsp_i(m: Machine, _arg: Any) -> None:
+def op_dsp_i(m: State, _arg: Any) -> None:
     """DSP (i): digit count int(|I|); 10 or more is an Error."""
     k = N.trunc_abs_int(m.regs[I_REG])
     if k > 9:
@@ -497,7 +501,7 @@ def op_dsp_i(m: Machine, _arg: Any) -> None:
     m.digits = k
 
 
-def op_angle(m: Machine, mode: str) -> None:
+def op_angle(m: State, mode: str) -> None:
     """DEG / RAD / GRD."""
     m.angle = mode
 
@@ -516,22 +520,22 @@ _TESTS: dict[str, Callable[[Decimal, Decimal], bool]] = {
 }
 
 
-def op_test(m: Machine, f: Callable[[Decimal, Decimal], bool]) -> int | None:
+def op_test(m: State, f: Callable[[Decimal, Decimal], bool]) -> int | None:
     """Conditional: true runs the next step, false skips it."""
     return None if f(m.x, m.y) else SKIP
 
 
-def op_sf(m: Machine, n: int) -> None:
+def op_sf(m: State, n: int) -> None:
     """SF n."""
     m.flags[n] = True
 
 
-def op_cf(m: Machine, n: int) -> None:
+def op_cf(m: State, n: int) -> None:
     """CF n."""
     m.flags[n] = False
 
 
-def op_f_test(m: Machine, n: int) -> int | None:
+def op_f_test(m: State, n: int) -> int | None:
     """F? n: skip the next step if clear; flags 2 and 3 are cleared by the test."""
     f = m.flags[n]
     if n >= 2:
@@ -539,7 +543,7 @@ def op_f_test(m: Machine, n: int) -> int | None:
     return None if f else SKIP
 
 
-def op_flag4(m: Machine, on: bool) -> None:
+def op_flag4(m: State, on: bool) -> None:
     """SF 4 / CF 4: card-only codes that set or clear an undocumented flag 4.
 
     The HP-67 stores it in a spare nibble and has no F? 4 to test it, so it
@@ -551,23 +555,23 @@ def op_flag4(m: Machine, on: bool) -> None:
 # --- program control -----------------------------------------------------------
 
 
-def op_lbl(m: Machine, _arg: Any) -> None:
+def op_lbl(m: State, _arg: Any) -> None:
     """LBL: a marker; executing it only enables lift."""
 
 
-def op_gto(m: Machine, label: int) -> None:
+def op_gto(m: State, label: int) -> None:
     """GTO label: continue at the label found from the pointer on."""
     m.pc = m.find_label(label)
 
 
-def op_gsb(m: Machine, label: int) -> None:
+def op_gsb(m: State, label: int) -> None:
     """GSB label: push the return, continue at the label."""
     target = m.find_label(label)
     m.push_return(m.pc)
     m.pc = target
 
 
-def _indirect_target(m: Machine) -> tuple[int, bool]:
+def _indirect_target(m: State) -> tuple[int, bool]:
     """(target, is_step) for GTO/GSB (i)."""
     iv = m.regs[I_REG]
     if iv <= -1:
@@ -581,7 +585,7 @@ def _indirect_target(m: Machine) -> tuple[int, bool]:
     return m.find_label(k), False
 
 
-def op_gto_i(m: Machine, _arg: Any) -> int | None:
+def op_gto_i(m: State, _arg: Any) -> int | None:
     """GTO (i): label int(I), or a rapid reverse branch for I <= -1."""
     target, step = _indirect_target(m)
     if step and target == 0:
@@ -591,7 +595,7 @@ def op_gto_i(m: Machine, _arg: Any) -> int | None:
     return None
 
 
-def op_gsb_i(m: Machine, _arg: Any) -> int | None:
+def op_gsb_i(m: State, _arg: Any) -> int | None:
     """GSB (i)."""
     target, step = _indirect_target(m)
     m.push_return(m.pc)
@@ -602,7 +606,7 @@ def op_gsb_i(m: Machine, _arg: Any) -> int | None:
     return None
 
 
-def op_rtn(m: Machine, _arg: Any) -> int | None:
+def op_rtn(m: State, _arg: Any) -> int | None:
     """RTN: return to the caller, or halt when no return is pending."""
     if m.returns:
         m.pc = m.returns.pop()
@@ -612,38 +616,38 @@ def op_rtn(m: Machine, _arg: Any) -> int | None:
     return HALT
 
 
-def op_rs(m: Machine, _arg: Any) -> int:
+def op_rs(m: State, _arg: Any) -> int:
     """R/S: halt with the pointer on the next step."""
     return HALT
 
 
-def op_pause(m: Machine, _arg: Any) -> None:
+def op_pause(m: State, _arg: Any) -> None:
     """PAUSE: show X for about a second, then continue."""
-    m.show(TapeItem("PAUSE", m.x, m.display_value(), m.cur))
+    m.show(TapeItem("PAUSE", m.x, display_value(m), m.cur))
 
 
-def op_show_x(m: Machine, _arg: Any) -> None:
+def op_show_x(m: State, _arg: Any) -> None:
     """-x-: show X for about five seconds, then continue (lift neutral)."""
-    m.show(TapeItem("-x-", m.x, m.display_value(), m.cur))
+    m.show(TapeItem("-x-", m.x, display_value(m), m.cur))
 
 
-def op_stk(m: Machine, _arg: Any) -> None:
+def op_stk(m: State, _arg: Any) -> None:
     """STK: list the stack (HP-97 print), continue."""
     for v in (m.t, m.z, m.y, m.x):
         m.show(TapeItem("STK", v, disp.format_value(v, m.fmt, m.digits), m.cur))
 
 
-def op_reg(m: Machine, _arg: Any) -> None:
+def op_reg(m: State, _arg: Any) -> None:
     """REG: list the registers, continue."""
     for v in m.regs:
         m.show(TapeItem("REG", v, disp.format_value(v, m.fmt, m.digits), m.cur))
 
 
-def op_space(m: Machine, _arg: Any) -> None:
+def op_space(m: State, _arg: Any) -> None:
     """SPACE: does nothing (does not even end digit entry)."""
 
 
-def op_wdata(m: Machine, _arg: Any) -> int | None:
+def op_wdata(m: State, _arg: Any) -> int | None:
     """W/DATA: write a data card, or show Crd and wait when no card is there
     (or when the card in the slot is one that must not be written over)."""
     if m.card_writer is not None and m.card_writer(m) is not False:
@@ -652,14 +656,14 @@ def op_wdata(m: Machine, _arg: Any) -> int | None:
     return CRD
 
 
-def op_merge(m: Machine, _arg: Any) -> None:
+def op_merge(m: State, _arg: Any) -> None:
     """MERGE: with no card inserted it does nothing at all."""
     if m.card_reader is not None:
         m.card_reader(m, True)
 
 
 # keyboard-only rows (their handlers live in the keyboard layer)
-def op_keyboard(m: Machine, _arg: Any) -> None:
+def op_keyboard(m: State, _arg: Any) -> None:
     """Keyboard-only operation; acts at once, never stored."""
 
 

@@ -8,9 +8,13 @@ register the vectors call ``Sn``.
 
 from __future__ import annotations
 
+from bisect import bisect_left
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from decimal import Decimal
+from typing import Any
 
+from .errors import CalcError
 from .number import ZERO
 
 REG_NAMES = [f"R{n}" for n in range(10)] + [f"S{n}" for n in range(10)] + list("ABCDE") + ["I"]
@@ -67,6 +71,53 @@ class State:
     crd: bool = False
     prgm: bool = False
     program_keyed: bool = False  # False: A-E act as default functions
+    # Program memory: steps[0] is the top marker 000, steps[1..224] the rows
+    # of the instruction table (filled in by the executor).
+    steps: list[Any] = field(default_factory=list)
+    cur: int = 0  # the step being executed
+    rtn_stop_depth: int = -1  # SST of a GSB: stop when the returns fall to this depth
+    flag4: bool = False  # set by the card-only code SF 4; nothing tests it
+    tape: list[TapeItem] = field(default_factory=list)
+    on_show: Callable[[TapeItem], None] | None = None
+    card_writer: Callable[[Any], None] | None = None
+    card_reader: Callable[[Any, bool], None] | None = None
+    labels: dict[int, list[int]] | None = None  # label -> steps, rebuilt after a change
 
     def reg(self, name: str) -> Decimal:
         return self.regs[REG_INDEX[name]]
+
+    # --- services the instruction table uses --------------------------------
+
+    def program_changed(self) -> None:
+        self.labels = None
+
+    def _label_index(self) -> dict[int, list[int]]:
+        idx: dict[int, list[int]] = {}
+        for i in range(1, len(self.steps)):
+            ins = self.steps[i]
+            if ins.family == "LBL" and ins.arg is not None:
+                idx.setdefault(ins.arg, []).append(i)
+        self.labels = idx
+        return idx
+
+    def find_label(self, label: int) -> int:
+        """First step holding LBL ``label`` from the pointer on, wrapping."""
+        idx = self.labels if self.labels is not None else self._label_index()
+        where = idx.get(label)
+        if not where:
+            raise CalcError("label not found")
+        k = bisect_left(where, self.pc)
+        return where[k] if k < len(where) else where[0]
+
+    def push_return(self, pc: int) -> None:
+        """Push a return; a fourth pending return drops the oldest."""
+        r = self.returns
+        if len(r) >= 3:
+            del r[0]
+        r.append(pc)
+
+    def show(self, item: TapeItem) -> None:
+        """PAUSE, -x-, STK, REG: record the value shown."""
+        self.tape.append(item)
+        if self.on_show is not None:
+            self.on_show(item)

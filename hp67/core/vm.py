@@ -8,16 +8,14 @@ the tape and the outcome.
 
 from __future__ import annotations
 
-from bisect import bisect_left
 from collections.abc import Callable
 from decimal import Decimal
 
-from . import display as disp
 from . import number as N
 from . import ops
 from .errors import CalcError
 from .ops import CRD, HALT, RETURNED, SKIP, Instruction
-from .state import N_STEPS, State, TapeItem
+from .state import N_STEPS, State
 
 TOP = Instruction("(top)", (), ops.op_space, None, ops.NEUTRAL, False, "top", False)
 
@@ -35,23 +33,10 @@ class Machine(State):
     def __init__(self) -> None:
         State.__init__(self)
         self.steps: list[Instruction] = [TOP] + [ops.RS] * N_STEPS
-        self._labels: dict[int, list[int]] | None = None
-        self.cur = 0
-        self.tape: list[TapeItem] = []
-        self.on_show: Callable[[TapeItem], None] | None = None
         self.on_step: Callable[[Machine, int, Instruction], None] | None = None
-        self.card_writer: Callable[[Machine], None] | None = None
-        self.card_reader: Callable[[Machine, bool], None] | None = None
         self.stop_requested = False
         self.steps_run = 0
-        self.rtn_stop_depth = -1
-        self.flag4 = False  # set by the card-only code SF 4; nothing tests it
         self.on_progress: Callable[[Machine], None] | None = None
-
-    # --- program memory --------------------------------------------------------
-
-    def program_changed(self) -> None:
-        self._labels = None
 
     def set_program(self, steps: list[Instruction]) -> None:
         """Replace program memory (steps 001... in order; rest R/S)."""
@@ -60,42 +45,8 @@ class Machine(State):
         self.steps = [TOP] + list(steps) + [ops.RS] * (N_STEPS - len(steps))
         self.program_changed()
 
-    def _label_index(self) -> dict[int, list[int]]:
-        idx: dict[int, list[int]] = {}
-        for i in range(1, N_STEPS + 1):
-            ins = self.steps[i]
-            if ins.family == "LBL" and ins.arg is not None:
-                idx.setdefault(ins.arg, []).append(i)
-        self._labels = idx
-        return idx
-
-    def find_label(self, label: int) -> int:
-        """First step holding LBL ``label`` from the pointer on, wrapping."""
-        idx = self._labels if self._labels is not None else self._label_index()
-        where = idx.get(label)
-        if not where:
-            raise CalcError("label not found")
-        k = bisect_left(where, self.pc)
-        return where[k] if k < len(where) else where[0]
-
-    def push_return(self, pc: int) -> None:
-        """Push a return; a fourth pending return drops the oldest."""
-        r = self.returns
-        if len(r) >= 3:
-            del r[0]
-        r.append(pc)
-
-    # --- display and tape -----------------------------------------------------------
-
     def display_value(self) -> str:
-        if self.entry is not None:
-            return ops.entry_display(self.entry, self.x, self)
-        return disp.format_value(self.x, self.fmt, self.digits)
-
-    def show(self, item: TapeItem) -> None:
-        self.tape.append(item)
-        if self.on_show is not None:
-            self.on_show(item)
+        return ops.display_value(self)
 
     # --- execution ----------------------------------------------------------------------
 
