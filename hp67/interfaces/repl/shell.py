@@ -28,419 +28,19 @@ import select
 import signal
 import sys
 import threading
-from dataclasses import dataclass
-from decimal import Decimal, InvalidOperation
 from pathlib import Path
 
-from ..cards import card as cardmod
-from ..core import ops
-from ..core.errors import InputError
-from ..core.keyboard import F_KEYS, G_KEYS, H_KEYS, KEY_CODES, PLAIN, SWITCH, TOKENS, Calculator
-from ..core.number import to_vector
-from ..core.ops import BY_CODES, BY_NAME, BY_NAME_EXACT, TABLE, Instruction, lookup_mnemonic
-from ..core.state import N_STEPS, REG_INDEX, REG_NAMES, Entry
-from ..core.vm import CARD, ERROR, INTERRUPTED, LIMIT
-
-STATE_FORMAT = "hp67-state 1"
-DEFAULT_STATE = Path("~/.hp67/state.json")
-
-# --- mapping instructions back to physical keys -------------------------------------------
-
-#: key code -> physical key token (operand codes 00-09 are the digit keys).
-CODE_KEYS: dict[int, str] = {code: key for key, code in KEY_CODES.items()}
-CODE_KEYS.update({d: str(d) for d in range(10)})
-
-
-def keys_for(ins: Instruction) -> list[str]:
-    """The physical keys whose PRGM-mode display codes are ``ins.codes``."""
-    return [CODE_KEYS[c] for c in ins.codes]
-
-
-_KEYABLE: dict[int, bool] | None = None
-
-
-def keyable(ins: Instruction) -> bool:
-    """Whether pressing :func:`keys_for` in PRGM mode keys exactly this step.
-
-    Decided by trying it on a scratch calculator, so the keyboard itself is the
-    authority.  Card-only codes (``LBL (i)``, ``SF 4`` ...) are not keyable.
-    """
-    global _KEYABLE
-    if _KEYABLE is None:
-        table: dict[int, bool] = {}
-        c = Calculator()
-        for row in TABLE:
-            if not row.programmable:
-                table[id(row)] = True
-                continue
-            c.m.set_program([])
-            c.m.pc = 0
-            c.pending = ()
-            c.m.prgm = True
-            try:
-                c.keys(keys_for(row))
-            except InputError:
-                table[id(row)] = False
-                continue
-            table[id(row)] = c.m.steps[1] is row and c.m.pc == 1 and c.pending == ()
-        _KEYABLE = table
-    return _KEYABLE.get(id(ins), False)
-
-
-# --- parsing a line of items -----------------------------------------------------------------
-
-_NUMBER = re.compile(r"^(-?)(\d+\.?\d*|\.\d+)(?:[eE](-?)(\d{1,2}))?$")
-_GTO_DOT = re.compile(r"^(?:GTO)?\.(\d{3})$", re.IGNORECASE)
-_STEP3 = re.compile(r"^\d{3}$")
-
-
-def _multi_names() -> tuple[set[str], dict[str, set[str]]]:
-    """First words of multi-word mnemonics, and the words that may follow a word."""
-    firsts: set[str] = set()
-    follow: dict[str, set[str]] = {}
-    for name in BY_NAME_EXACT:
-        words = name.split()
-        if len(words) > 1:
-            firsts.add(words[0].upper())
-        for a, b in zip(words, words[1:]):
-            follow.setdefault(a.upper(), set()).add(b)
-    return firsts, follow
-
-
-MULTI_FIRST, FOLLOW = _multi_names()
-CASELESS_TOKENS = {t.upper(): t for t in TOKENS if len(t) > 1}
-
-
-@dataclass
-class Item:
-    """One thing to press: physical keys, or (card-only codes) a step to insert."""
-
-    text: str
-    presses: list[str]
-    ins: Instruction | None = None
-    direct: bool = False  # not keyable: inserted as a card would load it
-
-
-def number_keys(text: str) -> list[str] | None:
-    """``-1.5e-3`` -> ``1 . 5 CHS EEX 3 CHS`` (None if not a number literal)."""
-    m = _NUMBER.match(text)
-    if not m or (len(text) == 1 and text.isdigit()):
-        return None
-    neg, mant, eneg, exp = m.groups()
-    keys = list(mant)
-    if neg:
-        keys.append("CHS")
-    if exp is not None:
-        keys.append("EEX")
-        keys.extend(exp)
-        if eneg:
-            keys.append("CHS")
-    return keys
-
-
-def _lookup_multi(text: str) -> Instruction | None:
-    return BY_NAME_EXACT.get(text) or BY_NAME.get(text.upper())
-
-
-def _ins_item(text: str, ins: Instruction) -> Item:
-    if keyable(ins):
-        return Item(text, keys_for(ins), ins)
-    return Item(text, [], ins, direct=True)
-
-
-def parse_items(line: str) -> list[Item]:
-    """Split a line into items; an unknown word raises :class:`InputError`."""
-    words = line.split()
-    items: list[Item] = []
-    i = 0
-    while i < len(words):
-        w = words[i]
-        # GTO . nnn  (also GTO .nnn and GTO.nnn)
-        if w.upper() == "GTO" and i + 2 < len(words) and words[i + 1] == "." \
-                and _STEP3.match(words[i + 2]):
-            items.append(Item(" ".join(words[i:i + 3]), ["GTO", "."] + list(words[i + 2])))
-            i += 3
-            continue
-        if w.upper() == "GTO" and i + 1 < len(words) and _GTO_DOT.match(words[i + 1]) \
-                and words[i + 1].startswith("."):
-            d = _GTO_DOT.match(words[i + 1]).group(1)
-            items.append(Item(f"GTO .{d}", ["GTO", "."] + list(d)))
-            i += 2
-            continue
-        g = _GTO_DOT.match(w)
-        if g and w.upper().startswith("GTO"):
-            items.append(Item(w, ["GTO", "."] + list(g.group(1))))
-            i += 1
-            continue
-        # multi-word mnemonics, longest first
-        found = False
-        if w.upper() in MULTI_FIRST:
-            for n in (4, 3, 2):
-                if i + n > len(words):
-                    continue
-                text = " ".join(words[i:i + n])
-                ins = _lookup_multi(text)
-                if ins is not None:
-                    items.append(_ins_item(text, ins))
-                    i += n
-                    found = True
-                    break
-        if found:
-            continue
-        i += 1
-        if w in TOKENS:
-            items.append(Item(w, [w]))
-            continue
-        if w.upper() in CASELESS_TOKENS:
-            t = CASELESS_TOKENS[w.upper()]
-            items.append(Item(w, [t]))
-            continue
-        nk = number_keys(w)
-        if nk is not None:
-            items.append(Item(w, nk))
-            continue
-        if w in ("a", "b", "c", "d", "e"):
-            items.append(Item(w, ["f", w.upper()]))  # label keys a-e are f A ... f E
-            continue
-        ins = lookup_mnemonic(w)
-        if ins is not None:
-            items.append(_ins_item(w, ins))
-            continue
-        hint = ""
-        if w.upper() in MULTI_FIRST:
-            hint = f" ({w} needs its operand, e.g. {_example(w)}; labels a-e are lower case)"
-        raise InputError(f"unknown key or mnemonic {w!r}{hint}; type 'help' for the keys")
-    return items
-
-
-def _example(word: str) -> str:
-    for name in BY_NAME_EXACT:
-        if name.split()[0].upper() == word.upper() and " " in name:
-            return name
-    return word
-
-
-# --- rendering --------------------------------------------------------------------------------
-
-_ARITH_NAMES = {61: "+", 51: "-", 71: "×", 81: "÷"}
-
-
-def pending_text(p: tuple) -> str:
-    """The prefix state of the keyboard, as the keys pressed so far."""
-    if not p:
-        return ""
-    kind = p[0]
-    if kind == "STOop":
-        return f"STO {_ARITH_NAMES.get(p[1], p[1])}"
-    if kind == "GTO.":
-        return "GTO . " + p[1] + "_" * (3 - len(p[1]))
-    named = {"GTOa": "GTO f", "GSBa": "GSB f", "LBLa": "LBL f", "GSB": "GSB", "LBL": "LBL"}
-    if kind in named:
-        return named[kind]
-    return " ".join(str(v) for v in p)
-
-
-def step_text(calc: Calculator, n: int) -> str:
-    """``NNN  CC CC CC  MNEMONIC`` of step n (000 is the top of memory)."""
-    if n == 0:
-        return "000" + " " * 12 + "(top of memory)"
-    ins = calc.m.steps[n]
-    return f"{n:03d}  {ins.code_text:<8s}  {ins.mnemonic}"
-
-
-def display_line(calc: Calculator) -> str:
-    """``[ 5.00          ]``; in PRGM mode followed by the step and its mnemonic."""
-    line = f"[{calc.display()}]"
-    m = calc.m
-    if m.prgm and not (m.error or m.crd):
-        line += "   " + step_text(calc, m.pc)
-    return line
-
-
-def status_text(calc: Calculator) -> str:
-    m = calc.m
-    parts = ["PRGM" if m.prgm else "RUN", f"{m.fmt} {m.digits}", m.angle]
-    flags = [str(i) for i in range(4) if m.flags[i]]
-    parts.append("flags " + (" ".join(flags) if flags else "-"))
-    p = pending_text(calc.pending)
-    if p:
-        parts.append(f"pending: {p}")
-    if m.error:
-        parts.append("Error (the next key clears it)")
-    elif m.crd:
-        parts.append("Crd: waiting for a card (wdata FILE writes one; any key cancels)")
-    return "  ".join(parts)
-
-
-def panel_lines(calc: Calculator) -> list[str]:
-    m = calc.m
-    out = []
-    for name, v in (("T", m.t), ("Z", m.z), ("Y", m.y), ("X", m.x)):
-        out.append(f"  {name:<6} {to_vector(v):>16}")
-    out.append(f"  {'LAST X':<6} {to_vector(m.lastx):>16}    pc {m.pc:03d}"
-               + (f"  returns {' '.join(f'{r:03d}' for r in m.returns)}" if m.returns else ""))
-    for i in range(0, 26, 4):
-        cells = [f"{REG_NAMES[j]:>3} {to_vector(m.regs[j]):>16}" for j in range(i, min(i + 4, 26))]
-        out.append("  " + "  ".join(cells))
-    return out
-
-
-# --- save / restore ---------------------------------------------------------------------------
-
-
-def state_dict(calc: Calculator, extra: dict | None = None) -> dict:
-    """The whole calculator state as plain JSON data (exact decimal strings)."""
-    m = calc.m
-    steps = list(m.steps[1:])
-    while steps and steps[-1].codes == (84,):
-        steps.pop()
-    e = m.entry
-    d = {
-        "format": STATE_FORMAT,
-        "x": str(m.x), "y": str(m.y), "z": str(m.z), "t": str(m.t), "lastx": str(m.lastx),
-        "regs": {name: str(v) for name, v in zip(REG_NAMES, m.regs, strict=True)},
-        "flags": [bool(f) for f in m.flags],
-        "fmt": m.fmt, "digits": m.digits, "angle": m.angle,
-        "pc": m.pc, "returns": list(m.returns), "lift": bool(m.lift),
-        "prgm": bool(m.prgm), "program_keyed": bool(m.program_keyed),
-        "error": bool(m.error), "crd": bool(m.crd),
-        "entry": None if e is None else {
-            "mantissa": e.mantissa, "negative": e.negative, "has_exp": e.has_exp,
-            "exp_digits": e.exp_digits, "exp_negative": e.exp_negative, "ndigits": e.ndigits},
-        "pending": list(calc.pending),
-        "steps": [list(s.codes) for s in steps],
-    }
-    if extra:
-        d.update(extra)
-    return d
-
-
-def _dec(v, what: str) -> Decimal:
-    try:
-        d = Decimal(str(v))
-    except (InvalidOperation, ValueError):
-        raise InputError(f"bad number {v!r} for {what}") from None
-    if not d.is_finite():
-        raise InputError(f"bad number {v!r} for {what}")
-    return d
-
-
-def _need(d: dict, key: str, kind, what: str = ""):
-    if key not in d:
-        raise InputError(f"missing field {key!r}")
-    v = d[key]
-    if kind is bool and not isinstance(v, bool):
-        raise InputError(f"field {key!r} must be true or false")
-    if kind is int and (not isinstance(v, int) or isinstance(v, bool)):
-        raise InputError(f"field {key!r} must be an integer")
-    if kind in (list, dict, str) and not isinstance(v, kind):
-        raise InputError(f"field {key!r} must be a {kind.__name__}")
-    return v
-
-
-def calc_from_state(d: dict) -> Calculator:
-    """Build a calculator from :func:`state_dict` data; InputError if malformed."""
-    if not isinstance(d, dict) or d.get("format") != STATE_FORMAT:
-        raise InputError(f"not an hp67 state file (expected format {STATE_FORMAT!r})")
-    c = Calculator()
-    m = c.m
-    for k in ("x", "y", "z", "t", "lastx"):
-        setattr(m, k, _dec(_need(d, k, str), k))
-    regs = _need(d, "regs", dict)
-    for name in REG_NAMES:
-        if name not in regs:
-            raise InputError(f"register {name} missing")
-        m.regs[REG_INDEX[name]] = _dec(regs[name], name)
-    flags = _need(d, "flags", list)
-    if len(flags) != 4 or not all(isinstance(f, bool) for f in flags):
-        raise InputError("flags must be four true/false values")
-    m.flags[:] = flags
-    fmt = _need(d, "fmt", str)
-    if fmt not in ("FIX", "SCI", "ENG"):
-        raise InputError(f"bad display format {fmt!r}")
-    digits = _need(d, "digits", int)
-    if not 0 <= digits <= 9:
-        raise InputError(f"bad display digits {digits!r}")
-    angle = _need(d, "angle", str)
-    if angle not in ("DEG", "RAD", "GRD"):
-        raise InputError(f"bad angle mode {angle!r}")
-    m.fmt, m.digits, m.angle = fmt, digits, angle
-    pc = _need(d, "pc", int)
-    if not 0 <= pc <= N_STEPS:
-        raise InputError(f"bad step pointer {pc!r}")
-    returns = _need(d, "returns", list)
-    if len(returns) > 3 or not all(isinstance(r, int) and 0 <= r <= N_STEPS for r in returns):
-        raise InputError("bad return stack")
-    steps = []
-    for n, codes in enumerate(_need(d, "steps", list), 1):
-        if not isinstance(codes, list) or not all(isinstance(c, int) for c in codes):
-            raise InputError(f"step {n:03d}: key codes must be a list of integers")
-        ins = ops.lookup_codes(tuple(codes))
-        if ins is None:
-            raise InputError(f"step {n:03d}: unknown key codes {codes}")
-        steps.append(ins)
-    if len(steps) > N_STEPS:
-        raise InputError("more than 224 steps")
-    m.set_program(steps)
-    m.pc = pc
-    m.returns[:] = returns
-    m.lift = _need(d, "lift", bool)
-    m.prgm = _need(d, "prgm", bool)
-    m.program_keyed = _need(d, "program_keyed", bool)
-    m.error = bool(d.get("error", False))
-    m.crd = bool(d.get("crd", False))
-    e = d.get("entry")
-    if e is not None:
-        try:
-            m.entry = Entry(str(e["mantissa"]), bool(e["negative"]), bool(e["has_exp"]),
-                            str(e["exp_digits"]), bool(e["exp_negative"]), int(e["ndigits"]))
-        except (KeyError, TypeError, ValueError):
-            raise InputError("bad digit entry") from None
-        if not re.fullmatch(r"\d*\.?\d*", m.entry.mantissa) or \
-                not re.fullmatch(r"\d\d", m.entry.exp_digits):
-            raise InputError("bad digit entry")
-    pending = d.get("pending", [])
-    if not _valid_pending(pending):
-        raise InputError(f"bad pending prefix {pending!r}")
-    c.pending = tuple(pending)
-    return c
-
-
-_PENDING_1 = {"f", "g", "h", "STO", "RCL", "GTO", "GSB", "DSP", "GTOa", "GSBa", "LBLa", "LBL",
-              "SF", "CF", "F?"}
-
-
-def _valid_pending(p) -> bool:
-    if not isinstance(p, list):
-        return False
-    if not p:
-        return True
-    if len(p) == 1:
-        return p[0] in _PENDING_1
-    if len(p) == 2 and p[0] == "STOop":
-        return p[1] in _ARITH_NAMES
-    if len(p) == 2 and p[0] == "GTO.":
-        return isinstance(p[1], str) and len(p[1]) < 3 and (p[1] == "" or p[1].isdigit())
-    return False
-
-
-# --- the single-keystroke key map ---------------------------------------------------------
-
-KEYSTROKES: dict[str, list[str]] = {
-    **{str(d): [str(d)] for d in range(10)},
-    ".": ["."], "+": ["+"], "-": ["-"], "*": ["*"], "/": ["/"],
-    "\r": ["ENTER"], "\n": ["ENTER"], "\x7f": ["CLX"], "\x08": ["CLX"],
-    "f": ["f"], "g": ["g"], "h": ["h"],
-    **{c: [c] for c in "ABCDE"},
-    "s": ["STO"], "r": ["RCL"], "t": ["GTO"], "d": ["DSP"], "i": ["(i)"],
-    "n": ["CHS"], "e": ["EEX"], " ": ["R/S"], "z": ["SIGMA+"], ">": ["SST"],
-    "P": ["PRGM"], "R": ["RUN"],
-}
-KEYMODE_HELP = (
-    "single-keystroke mode: digits . + - * / act at once; Enter=ENTER Backspace=CLX; "
-    "f g h prefixes; A-E user keys; s=STO r=RCL t=GTO d=DSP i=(i) n=CHS e=EEX "
-    "z=SIGMA+ >=SST space=R/S; P=PRGM R=RUN; ? this help; q or Esc leaves"
-)
+from ...cards import card as cardmod
+from ...core.errors import InputError
+from ...core.keyboard import TOKENS, Calculator
+from ...core.number import to_vector
+from ...core.ops import BY_NAME_EXACT, Instruction, lookup_mnemonic
+from ...core.state import N_STEPS, REG_INDEX, REG_NAMES
+from ...core.vm import CARD, ERROR, INTERRUPTED, LIMIT
+from .help import instruction_help, key_help
+from .parse import CASELESS_TOKENS, FOLLOW, KEYMODE_HELP, KEYSTROKES, MULTI_FIRST, Item, parse_items
+from .screen import display_line, panel_lines, pending_text, status_text, step_text
+from .statefile import DEFAULT_STATE, calc_from_state, state_dict
 
 COMMANDS = ("help", "list", "panel", "keys", "trace", "read", "write", "wdata", "merge", "load",
             "check", "save", "restore", "set", "show", "tape", "history", "reset", "quit", "exit")
@@ -832,7 +432,7 @@ class Repl(cmd.Cmd):
 
     def do_set(self, arg: str) -> None:
         """set REG=VALUE ...: store values directly (R0-R9, S0-S9, A-E, I, X Y Z T)."""
-        from ..cards.runner import parse_assignment, store
+        from ...cards.runner import parse_assignment, store
 
         if not arg.strip():
             raise InputError("set REG=VALUE, e.g. set R0=1.5 I=20")
@@ -870,8 +470,8 @@ class Repl(cmd.Cmd):
 
     def do_read(self, arg: str) -> None:
         """read FILE: read a program card, a data card or a key-code listing."""
-        from ..cards.paths import find_card
-        from ..cards.runner import load_data, load_into
+        from ...cards.paths import find_card
+        from ...cards.runner import load_data, load_into
 
         path = _need_arg(arg, "read FILE")
         c = cardmod.load(find_card(path))
@@ -890,7 +490,7 @@ class Repl(cmd.Cmd):
 
     def do_load(self, arg: str) -> None:
         """load programN: load cards/programN.hp67 with its modes (for check)."""
-        from ..cards.paths import cards_dir
+        from ...cards.paths import cards_dir
 
         name = _need_arg(arg, "load programN")
         if name.isdigit():
@@ -929,10 +529,10 @@ class Repl(cmd.Cmd):
 
     def do_merge(self, arg: str) -> None:
         """merge FILE: a program card's steps after the current step; a data card's registers."""
-        from ..cards.paths import find_card
+        from ...cards.paths import find_card
 
         path = _need_arg(arg, "merge FILE (type MERGE for the instruction)")
-        from ..cards.cardreader import CardSlot
+        from ...cards.cardreader import CardSlot
 
         slot = CardSlot(find_card(path))
         slot.merge(self.calc.m)
@@ -942,8 +542,8 @@ class Repl(cmd.Cmd):
 
     def do_check(self, arg: str) -> None:
         """check [N]: run program N's appendix G check cases on program memory; paper vs hp67."""
-        from ..cards.paths import cards_dir
-        from ..studies.checkcases import load_program_data, program_files, run_case
+        from ...cards.paths import cards_dir
+        from ...studies.checkcases import load_program_data, program_files, run_case
 
         number = int(arg) if arg.strip().isdigit() else self.program_number
         if number is None:
@@ -1047,7 +647,7 @@ class Repl(cmd.Cmd):
             if cmd_ in FILE_COMMANDS:
                 return _complete_path(text)
             if cmd_ == "load":
-                from ..cards.paths import cards_dir
+                from ...cards.paths import cards_dir
                 cands = sorted(p.stem for p in cards_dir().glob("*.hp67"))
             elif cmd_ in ("trace", "panel"):
                 cands = ["on", "off"]
@@ -1151,89 +751,6 @@ def _fresh_like(old: Calculator) -> Calculator:
     c = Calculator()
     c.max_steps = old.max_steps
     return c
-
-
-_KEYBOARD_ONLY = {
-    "SST": "RUN: execute the next step; PRGM: move to the next step",
-    "BST": "move back one step (RUN and PRGM)",
-    "DEL": "PRGM: delete the current step (the pointer moves back one)",
-    "CL PRGM": "PRGM: clear program memory, FIX 2, DEG, flags clear",
-    "GTO .": "GTO . nnn: move the pointer to step nnn (three digits)",
-}
-_LIFT = {True: "enables stack lift", False: "disables stack lift", None: "leaves stack lift as it was"}
-
-
-def instruction_help(ins: Instruction) -> list[str]:
-    keys = " ".join(keys_for(ins))
-    head = f"{ins.mnemonic}   codes {ins.code_text}   keys: {keys}"
-    lines = [head]
-    hdoc = (ins.handler.__doc__ or "").strip().splitlines()
-    if ins.programmable:
-        if hdoc and ins.handler is not ops.op_keyboard:
-            lines.append(f"  {hdoc[0]}")
-        if ins.doc:
-            lines.append(f"  ({ins.doc})")
-        effect = [_LIFT[ins.lift], "saves LAST X" if ins.lastx else "LAST X unchanged"]
-        if not ins.ends_entry:
-            effect.append("does not end digit entry")
-        lines.append("  " + "; ".join(effect) + "; programmable"
-                     + ("" if keyable(ins) else " (card-only code: cannot be keyed)"))
-    else:
-        what = _KEYBOARD_ONLY.get(ins.mnemonic, "")
-        lines.append(f"  {what}; keyboard only (acts at once, never stored)".replace("  ; ", "  "))
-    if ins.aliases:
-        lines.append("  also spelled: " + "  ".join(ins.aliases))
-    return lines
-
-
-_KEY_ROLES = {
-    "f": "gold prefix f: the function printed above a key",
-    "g": "blue prefix g: the function printed below a key",
-    "h": "black prefix h: the function printed on the key's face",
-    "STO": "STO n / STO (i) / STO + - × ÷ n: store",
-    "RCL": "RCL n / RCL (i) / RCL Σ+: recall",
-    "GTO": "GTO n, GTO f a, GTO (i); GTO . nnn moves the pointer",
-    "DSP": "DSP n / DSP (i): display digits",
-    "SST": "single step (RUN: execute one step; PRGM: show the next step)",
-    "PRGM": "W/PRGM-RUN switch to PRGM: key in steps",
-    "RUN": "W/PRGM-RUN switch to RUN: execute",
-}
-
-
-def key_help(tok: str) -> list[str]:
-    if tok in SWITCH:
-        return [f"{tok}: {_KEY_ROLES[tok]}"]
-    code = KEY_CODES[tok]
-    lines = [f"key {tok}   code {code:02d} (row {code // 10}, column {code % 10})"]
-    if tok in _KEY_ROLES:
-        lines.append(f"  {tok:<8s} {_KEY_ROLES[tok]}")
-    elif tok in "ABCDE":
-        lines.append(f"  {tok:<8s} user key: runs label {tok} (GSB {tok}); while program memory is "
-                     "empty the default function printed above it")
-        lines.append(f"  f {tok:<6s} runs label {tok.lower()} (GSB {tok.lower()})")
-    elif tok in PLAIN:
-        ins = BY_CODES[PLAIN[tok]]
-        lines.append(f"  {tok:<8s} {ins.mnemonic:<8s} ({ins.code_text})")
-    for pre, table in (("f", F_KEYS), ("g", G_KEYS), ("h", H_KEYS)):
-        v = table.get(tok)
-        if v is None:
-            if pre == "f" and tok == "GTO":
-                lines.append("  f GTO    GSB: go to subroutine")
-            elif pre == "f" and tok == "SST":
-                lines.append("  f SST    LBL: label")
-            elif pre == "g" and tok == "GTO":
-                lines.append("  g GTO    GSB f: subroutine a-e")
-            elif pre == "g" and tok == "SST":
-                lines.append("  g SST    LBL f: label a-e")
-            elif pre == "h" and tok in ("-", "+", "*"):
-                lines.append(f"  h {tok:<6s} {dict(zip('-+*', ('SF', 'CF', 'F?')))[tok]} n: flags")
-            continue
-        if isinstance(v, str):
-            lines.append(f"  {pre} {tok:<6s} {v} (keyboard only)")
-        else:
-            ins = BY_CODES[v]
-            lines.append(f"  {pre} {tok:<6s} {ins.mnemonic:<8s} ({ins.code_text})")
-    return lines
 
 
 def help_lines(name: str) -> list[str]:
