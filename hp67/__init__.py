@@ -1,11 +1,38 @@
 """hp67: an HP-67 programmable calculator emulator.
 
-The core API: :class:`hp67.keyboard.Calculator` (press physical keys, read the
-display and the state in ``calc.m``), :mod:`hp67.card` (text cards and
-listings) and :mod:`hp67.ops` (the instruction table).
+The public API (``docs/api.md``)::
+
+    >>> import hp67
+    >>> c = hp67.Calculator()
+    >>> c.keys("2 ENTER 3 +")
+    >>> c.display()
+    ' 5.00          '
+
+:class:`Calculator` (keys, display, stack, registers, cards, runs),
+:func:`load_card`, and the studies as data: :func:`longitudinal`,
+:func:`lateral` (NASA TM-78678) and :func:`tn2129` (NACA TN 2129).
+The packages below are the layers (``docs/architecture.md``):
+``hp67.core`` (the machine), ``hp67.cards``, ``hp67.studies`` and
+``hp67.interfaces``; they are private and may change.
 """
 
-from .core.keyboard import Calculator
+from .api import (
+    Calculator,
+    Card,
+    CardError,
+    DataCard,
+    InputError,
+    Result,
+    Run,
+    Stage,
+    TN2129Result,
+    lateral,
+    load_card,
+    longitudinal,
+    shipped_cards,
+    tn2129,
+)
 
-__all__ = ["Calculator"]
+__all__ = ["Calculator", "Card", "CardError", "DataCard", "InputError", "Result", "Run", "Stage",
+           "TN2129Result", "lateral", "load_card", "longitudinal", "shipped_cards", "tn2129"]
 __version__ = "0.1.0"
