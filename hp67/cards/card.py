@@ -2,7 +2,7 @@
 
 A program card holds the steps and the status a magnetic card records
 (display format and digits, angle mode, flags).  See ``docs/cards.md``.
-Every parse error is a :class:`~hp67.errors.CardError` naming file and line.
+Every parse error is a :class:`~hp67.core.errors.CardError` naming file and line.
 Every write is atomic: a temporary file in the same folder, then a rename.
 """
 
@@ -291,7 +291,7 @@ def _parse_listing(lines: list[str], name: str) -> Card:
 def number(text: str) -> Decimal:
     """A value from a card or the command line, brought into the machine's range.
 
-    Like :func:`hp67.number.num`, but an exponent too large even for the wide
+    Like :func:`hp67.core.number.num`, but an exponent too large even for the wide
     working context (``1e9999999``) saturates to +-9.999999999E99 like any other
     overflow instead of coming back as Infinity.
     """

@@ -2,7 +2,7 @@
 
 Both directions use Meggitt's pseudo-division and pseudo-multiplication by
 the factors 1 + 10⁻ᵏ, on the 13-digit internal numbers of
-:mod:`hp67.internal`; the constants ln(1 + 10⁻ᵏ) are the firmware's own
+:mod:`hp67.core.internal`; the constants ln(1 + 10⁻ᵏ) are the firmware's own
 (rounded to 12 digits at their scale).  The forms were measured on the HP-67
 microcode and checked against it on thousands of random arguments
 (docs/number-model.md):

@@ -7,12 +7,12 @@ become 0, with no Error (facts sheet section 3.2).  Zero is never negative.
 
 Arithmetic and functions follow the firmware's own algorithms, which are not
 correctly rounded: + and - cut the smaller operand to three guard digits
-(:mod:`hp67.internal`), and the functions work on 13-digit internal numbers
-(:mod:`hp67.internal`, :mod:`hp67.hms`, :mod:`hp67.trig`, :mod:`hp67.explog`;
+(:mod:`hp67.core.internal`), and the functions work on 13-digit internal numbers
+(:mod:`hp67.core.internal`, :mod:`hp67.core.hms`, :mod:`hp67.core.trig`, :mod:`hp67.core.explog`;
 docs/number-model.md).  This module keeps the checks (domain errors, range)
 and the simple operations.
 
-Functions that the firmware rejects raise :class:`hp67.errors.CalcError`; the
+Functions that the firmware rejects raise :class:`hp67.core.errors.CalcError`; the
 caller turns that into the ``Error`` display.
 """
 

@@ -7,7 +7,7 @@ card parser, the listing printer, the key-code importer, the REPL, the docs
 and the executor all read :data:`TABLE` (and the indexes built from it).
 
 Handlers take the machine and the row's argument.  They compute first and
-commit last, so a :class:`~hp67.errors.CalcError` leaves the state untouched.
+commit last, so a :class:`~hp67.core.errors.CalcError` leaves the state untouched.
 They return ``None`` or an outcome code; the run loop (or the keyboard)
 interprets the outcome: a false test returns :data:`SKIP` and the loop does
 the skip (as in Free42).

@@ -10,7 +10,7 @@ firmware — docs/number-model.md):
    (r' = quarter − r), leaving 0 <= r' <= an eighth.  In RAD the eighth is
    π/4 held to 13 digits, 0.7853981633975, so "exact" is relative to that.
 2. **To radians.**  DEG and GRD divide r' by 45 or 50 and multiply by the
-   13-digit π/4, both on 13 digits (:mod:`hp67.internal`).
+   13-digit π/4, both on 13 digits (:mod:`hp67.core.internal`).
 3. **Tangent by pseudo-division.**  The angle is worked down by
    atan(10⁻ᵏ), k = 1…6, from 13-digit constants; the counts then drive a
    pseudo-multiplication (rotations without scaling) of (1, remainder),

@@ -1,6 +1,6 @@
 """The executor: a plain step loop over pre-decoded steps.
 
-Program memory is 224 steps of :class:`~hp67.ops.Instruction` rows (empty
+Program memory is 224 steps of :class:`~hp67.core.ops.Instruction` rows (empty
 steps are R/S); ``steps[0]`` is the top marker 000.  ``pc`` names the next
 step to execute.  The loop never prints or reads; callers read the state,
 the tape and the outcome.

@@ -1,6 +1,6 @@
 """Generate ``docs/instructions.md`` from the instruction table.
 
-    python -m hp67.docgen > docs/instructions.md
+    python -m hp67.interfaces.docgen > docs/instructions.md
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ def markdown() -> str:
     out = [
         "# The HP-67 instruction table",
         "",
-        "Generated from `hp67/ops.py` by `python -m hp67.docgen`; do not edit by hand.",
+        "Generated from `hp67/core/ops.py` by `python -m hp67.interfaces.docgen`; do not edit by hand.",
         "Key codes are as the HP-67 shows them in PRGM mode. *Lift* is the stack-lift",
         "effect (facts sheet section 5); *LAST X* says whether X is saved first.",
         "",

@@ -186,7 +186,7 @@ def validate_flight(data: dict, *, file: str | None = None, text: str | None = N
         if key in ("kind", "title"):
             continue
         if key not in FIELDS:
-            raise err(key, "unknown field (see hp67.flight.FIELDS for the inputs' names)")
+            raise err(key, "unknown field (see hp67.studies.flight.FIELDS for the inputs' names)")
         if key not in need:
             raise err(key, f"not an input of a {kind} flight (programs 1 and 2 take it for kind "
                            f"{'lateral' if kind == 'longitudinal' else 'longitudinal'} or both)")

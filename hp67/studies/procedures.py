@@ -7,7 +7,7 @@
 Each step loads the card (with its modes), leaves the registers as the
 previous program left them (as on the calculator) and presses the keys of
 the paper's "USE OF PROGRAMS".  Beside every result the independent float64
-numpy evaluation of :mod:`hp67.reference` is given.
+numpy evaluation of :mod:`hp67.studies.reference` is given.
 """
 
 from __future__ import annotations

@@ -16,7 +16,7 @@ floating point rather than the calculator's 10-digit decimal, and uses
 ``numpy.roots`` instead of Ferrari's method and the secant method.
 
 A *flight* is any mapping from the paper's symbols (the names used by
-:mod:`hp67.flight`, e.g. ``"U_ss"``, ``"C_m_alphadot"``) to numbers, in SI
+:mod:`hp67.studies.flight`, e.g. ``"U_ss"``, ``"C_m_alphadot"``) to numbers, in SI
 units and stability axes, with the stability derivatives in the paper's
 dimensional form.  See ``docs/reference-equations.md`` for every equation as
 implemented and the misprints found in the paper.

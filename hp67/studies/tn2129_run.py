@@ -18,7 +18,7 @@ nondimensional time s_b = tV/b.  Times (period, T1/2) are divided by V/b to
 give seconds and frequencies multiplied by V/b, as the paper does
 (P = 2 pi b/(I1 V), T1/2 = -b ln2/(R1 V)); N1/2, the decrement and zeta have
 no unit.  Beside every hp67 number stands the float64 numpy value of
-:mod:`hp67.tn2129` and the paper's printed value (``programs/tn2129.toml``,
+:mod:`hp67.studies.tn2129` and the paper's printed value (``programs/tn2129.toml``,
 misprints corrected there and marked ``*``).
 
 ``run_case(case)`` returns the report as plain JSON values; ``format_text``

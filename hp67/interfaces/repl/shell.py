@@ -1,7 +1,7 @@
 """``hp67 repl``: an interactive HP-67 keypad in the terminal.
 
 A :class:`Repl` is a :mod:`cmd`-style loop over one
-:class:`~hp67.keyboard.Calculator`, with injectable ``stdin`` / ``stdout``
+:class:`~hp67.core.keyboard.Calculator`, with injectable ``stdin`` / ``stdout``
 (as py65's monitor) so the tests can feed lines and read the output.
 
 A line is either a command (``list``, ``read FILE``, ``help SIN`` ...; the
