@@ -82,3 +82,9 @@ def test_load_card_names_the_bad_line(tmp_path):
     with pytest.raises(hp67.CardError) as e:
         hp67.load_card(bad)
     assert "bad.hp67" in str(e.value)
+
+
+def test_readme_python_example_runs():
+    readme = DOCS.parent / "README.md"
+    res = doctest.testfile(str(readme), module_relative=False)
+    assert res.attempted >= 4 and res.failed == 0
