@@ -69,6 +69,11 @@ DEFAULT_FUNCS = {"A": (35, 62), "B": (31, 54), "C": (35, 63), "D": (35, 53), "E"
 DEFAULT_MAX_STEPS = 10_000_000
 
 
+def _starts_number(m: Machine, ins: Instruction) -> bool:
+    """A digit, . or EEX with no number being keyed: it will set F3 (10.9, 10.9a)."""
+    return ins.family == "digit" and m.entry is None
+
+
 @dataclass(frozen=True, slots=True)
 class Action:
     """A decoded key: an instruction row, a user key, or a keyboard action."""
@@ -142,8 +147,10 @@ class Calculator:
         if not p:
             return self._fresh(key)
         kind = p[0]
-        if key in ("f", "g", "h") and kind in ("f", "g", "h"):
-            self.pending = (key,)
+        if key in ("f", "g", "h"):
+            # Rule 1: a prefix replaces any incomplete instruction, except that
+            # f after GTO or GTO . waits for a letter (rule 2).
+            self.pending = ("GTOa",) if key == "f" and kind in ("GTO", "GTO.") else (key,)
             return None
         if kind == "f":
             self.pending = ()
@@ -182,6 +189,10 @@ class Calculator:
                 self.pending = ("STOop", ARITH[key])
                 return None
         elif kind == "STOop":
+            if key == "/":
+                # Rule 4: STO + - x / followed by / waits on, as STO /.
+                self.pending = ("STOop", ARITH[key])
+                return None
             if key in DIGITS:
                 self.pending = ()
                 return self._ins((33, p[1], DIGITS[key]))
@@ -206,9 +217,6 @@ class Calculator:
             if key == "(i)":
                 self.pending = ()
                 return self._ins(pre + (24,))
-            if key == "f":
-                self.pending = ("GTOa" if kind == "GTO" else "GSBa",)
-                return None
             if key == "." and kind == "GTO":
                 self.pending = ("GTO.", "")
                 return None
@@ -218,7 +226,15 @@ class Calculator:
                 code = 11 + LETTERS[key]
                 pre = {"GTOa": (22, 31), "GSBa": (32, 22), "LBLa": (32, 25)}[kind]
                 return self._ins(pre + (code,))
+            if kind == "GTOa":
+                # Rule 2: after GTO f any other key is f plus that key.
+                self.pending = ("f",)
+                return self._decode(key)
         elif kind == "GTO.":
+            if key == ".":
+                # Rule 5: GTO . followed by . starts the three digits again.
+                self.pending = ("GTO.", "")
+                return None
             if key in DIGITS:
                 digits = p[1] + key
                 if len(digits) == 3:
@@ -230,9 +246,6 @@ class Calculator:
             if key in DIGITS or key in LETTERS:
                 self.pending = ()
                 return self._ins((31, 25, self._operand(key)))
-            if key == "f":
-                self.pending = ("LBLa",)
-                return None
         elif kind == "DSP":
             if key in DIGITS:
                 self.pending = ()
@@ -298,16 +311,19 @@ class Calculator:
         self.insert_step(ins)
 
     def insert_step(self, ins: Instruction) -> None:
-        """Key a step in after the current one (the new step becomes current)."""
+        """Key a step in after the current one (the new step becomes current).
+
+        The step at 224 falls off; with the pointer at 224 nothing is keyed
+        at all, and memory stays "never keyed" for A-E (facts sheet 10.11a).
+        """
         m = self.m
-        steps = m.steps
         pc = m.pc
         if pc >= N_STEPS:
-            steps[N_STEPS] = ins
-        else:
-            steps.insert(pc + 1, ins)
-            del steps[N_STEPS + 1:]
-            m.pc = pc + 1
+            return
+        steps = m.steps
+        steps.insert(pc + 1, ins)
+        del steps[N_STEPS + 1:]
+        m.pc = pc + 1
         m.program_keyed = True
         m.program_changed()
 
@@ -315,10 +331,10 @@ class Calculator:
         m = self.m
         name = a.name
         if name == "SST":
-            # the mirror of BST (000 -> 224): memory is shown as a circle with 000 in it
-            m.pc = m.pc + 1 if m.pc < N_STEPS else 0
+            # SST and BST never show 000: 224 -> 001, and 001 or 000 -> 224 (10.11a)
+            m.pc = m.pc + 1 if m.pc < N_STEPS else 1
         elif name == "BST":
-            m.pc = m.pc - 1 if m.pc > 0 else N_STEPS
+            m.pc = m.pc - 1 if m.pc > 1 else N_STEPS
         elif name == "DEL":
             if m.pc > 0:
                 del m.steps[m.pc]
@@ -416,7 +432,7 @@ class Calculator:
 
     def _exec_keyboard(self, ins: Instruction) -> None:
         m = self.m
-        starting = ins.family == "digit" and m.entry is None
+        starting = _starts_number(m, ins)
         m.cur = m.pc
         try:
             r = m.execute(ins)
@@ -448,12 +464,15 @@ class Calculator:
         ins = m.steps[pc]
         m.cur = pc
         m.pc = pc + 1 if pc < N_STEPS else 1
+        starting = _starts_number(m, ins)
         try:
             r = m.execute(ins)
         except CalcError:
             m.pc = pc
             self._error()
             return
+        if starting:
+            m.flags[3] = True  # a single-stepped digit sets F3 like a keyed one (10.9a)
         if r == SKIP:
             m.pc = m.pc + 1 if m.pc < N_STEPS else 1
         elif r == HALT:

@@ -23,9 +23,11 @@ from typing import TYPE_CHECKING, Any
 from . import display as disp
 from . import hms as H
 from . import number as N
+from .entry import entry_display as entry_display  # the display layer reads it here
+from .entry import op_chs, op_digit, op_eex, op_point
 from .errors import CalcError
 from .number import ONE, ZERO
-from .state import I_REG, Entry, TapeItem
+from .state import I_REG, TapeItem
 
 if TYPE_CHECKING:  # pragma: no cover
     from .vm import Machine
@@ -117,110 +119,6 @@ def binary(f: Callable[[Decimal, Decimal], Decimal]) -> Handler:
         m.z = m.t
     op_binary.__doc__ = "X <- f(Y, X), stack drops; LAST X <- X."
     return op_binary
-
-
-# --- digit entry ------------------------------------------------------------
-
-
-def entry_value(e: Entry) -> Decimal:
-    mant = e.mantissa
-    v = Decimal(mant) if mant not in ("", ".") else ZERO
-    if e.has_exp:
-        ex = int(e.exp_digits)
-        v = v.scaleb(-ex if e.exp_negative else ex)
-    if e.negative:
-        v = -v
-    # A keyed number out of range is clamped; this is not a result overflow
-    # and does not halt a running program.
-    return N.in_range(v)[0]
-
-
-def _start_entry(m: Machine) -> Entry:
-    push(m, ZERO)
-    m.lift = True
-    e = Entry()
-    m.entry = e
-    return e
-
-
-_DIGIT_VALUES = [Decimal(d) for d in range(10)]
-
-
-def op_digit(m: Machine, d: int) -> None:
-    """Digit entry: starts a number (lifting if enabled) or extends it."""
-    e = m.entry
-    if e is None:
-        # fast path: a new number is just this digit
-        if m.lift:
-            m.t = m.z
-            m.z = m.y
-            m.y = m.x
-        m.lift = True
-        m.entry = Entry(str(d), False, False, "00", False, 1)
-        m.x = _DIGIT_VALUES[d]
-        return
-    if e.has_exp:
-        e.exp_digits = e.exp_digits[1] + str(d)
-    elif e.ndigits < 10:
-        e.mantissa += str(d)
-        e.ndigits += 1
-    else:
-        return
-    m.x = entry_value(e)
-
-
-def op_point(m: Machine, _arg: Any) -> None:
-    """Decimal point during digit entry."""
-    e = m.entry
-    if e is None:
-        e = _start_entry(m)
-    if e.has_exp or "." in e.mantissa:
-        return
-    e.mantissa += "."
-    m.x = entry_value(e)
-
-
-def op_eex(m: Machine, _arg: Any) -> None:
-    """EEX: start the exponent; a missing or zero mantissa becomes 1."""
-    e = m.entry
-    if e is None:
-        e = _start_entry(m)
-    if e.has_exp:
-        return
-    mant = e.mantissa
-    if mant in ("", ".") or not Decimal(mant):
-        e.mantissa = "1"
-        e.ndigits = 1
-    e.has_exp = True
-    m.x = entry_value(e)
-
-
-def op_chs(m: Machine, _arg: Any) -> None:
-    """CHS: negate the mantissa or exponent being keyed, else negate X."""
-    e = m.entry
-    if e is not None:
-        if e.has_exp:
-            e.exp_negative = not e.exp_negative
-        else:
-            e.negative = not e.negative
-        m.x = entry_value(e)
-        return
-    m.x = -m.x if m.x else ZERO
-    m.lift = True
-
-
-def entry_display(e: Entry, x: Decimal, m: Machine) -> str:
-    """The display while a number is keyed (typed form, not the format)."""
-    probe = Decimal(e.mantissa) if e.mantissa not in ("", ".") else ZERO
-    if e.has_exp:
-        ex = int(e.exp_digits)
-        probe = probe.scaleb(-ex if e.exp_negative else ex)
-    if probe and (probe.adjusted() > 99 or probe.adjusted() < -99):
-        return disp.format_value(x, m.fmt, m.digits)
-    mant = e.mantissa if "." in e.mantissa else e.mantissa + "."
-    neg = e.negative and bool(x)
-    exp = ("-" if e.exp_negative else " ") + e.exp_digits if e.has_exp else "   "
-    return ("-" if neg else " ") + mant.ljust(11) + exp
 
 
 # --- stack operations -------------------------------------------------------

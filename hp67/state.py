@@ -29,10 +29,11 @@ class Entry:
     exp_digits: str = "00"
     exp_negative: bool = False
     ndigits: int = 0  # mantissa digits accepted (max 10)
+    implied: bool = False  # the mantissa 1 was supplied by EEX, not typed
 
     def copy(self) -> Entry:
         return Entry(self.mantissa, self.negative, self.has_exp, self.exp_digits,
-                     self.exp_negative, self.ndigits)
+                     self.exp_negative, self.ndigits, self.implied)
 
 
 @dataclass(slots=True)
