@@ -306,7 +306,8 @@ def state_dict(calc: Calculator, extra: dict | None = None) -> dict:
         "error": bool(m.error), "crd": bool(m.crd),
         "entry": None if e is None else {
             "mantissa": e.mantissa, "negative": e.negative, "has_exp": e.has_exp,
-            "exp_digits": e.exp_digits, "exp_negative": e.exp_negative, "ndigits": e.ndigits},
+            "exp_digits": e.exp_digits, "exp_negative": e.exp_negative, "ndigits": e.ndigits,
+            "implied": e.implied},
         "pending": list(calc.pending),
         "steps": [list(s.codes) for s in steps],
     }
@@ -393,8 +394,9 @@ def calc_from_state(d: dict) -> Calculator:
     if e is not None:
         try:
             m.entry = Entry(str(e["mantissa"]), bool(e["negative"]), bool(e["has_exp"]),
-                            str(e["exp_digits"]), bool(e["exp_negative"]), int(e["ndigits"]))
-        except (KeyError, TypeError, ValueError):
+                            str(e["exp_digits"]), bool(e["exp_negative"]), int(e["ndigits"]),
+                            bool(e.get("implied", False)))
+        except (AttributeError, KeyError, TypeError, ValueError):
             raise InputError("bad digit entry") from None
         if not re.fullmatch(r"\d*\.?\d*", m.entry.mantissa) or \
                 not re.fullmatch(r"\d\d", m.entry.exp_digits):
