@@ -79,7 +79,14 @@ def op_digit(m: Machine, d: int) -> None:
     """Digit: starts a number (lifting if enabled), extends the mantissa or the exponent."""
     e = m.entry
     if e is None:
-        _start(m, Entry(str(d), False, False, "00", False, 1), _DIGIT_VALUES[d])
+        # _start inlined: a digit starting a number is the common program step
+        if m.lift:
+            m.t = m.z
+            m.z = m.y
+            m.y = m.x
+        m.lift = True
+        m.entry = Entry(str(d), False, False, "00", False, 1)
+        m.x = _DIGIT_VALUES[d]
         return
     if e.has_exp:
         e.exp_digits = e.exp_digits[1] + str(d)

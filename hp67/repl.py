@@ -663,7 +663,10 @@ class Repl(cmd.Cmd):
         m = c.m
         if it.direct:
             assert it.ins is not None
-            if m.prgm:
+            if m.prgm and m.pc >= N_STEPS:
+                c.pending = ()
+                self.out(f"note: nothing is keyed at step {N_STEPS} (facts sheet 10.11a)")
+            elif m.prgm:
                 c.pending = ()
                 c.insert_step(it.ins)
                 self.out(f"note: {it.ins.mnemonic} ({it.ins.code_text}) cannot be keyed on the "

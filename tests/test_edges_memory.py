@@ -115,3 +115,16 @@ def test_sst_eex_step_that_starts_a_number_sets_f3():
     c = run(F3_PROGRAM.format("EEX 5") + " GTO A SST SST SST SST R/S")  # edge-f3-sst-eex
     assert c.m.reg("R1") == Decimal("1E5")
 
+
+
+def test_repl_card_only_code_at_224_is_not_inserted_either():
+    import io
+
+    from hp67.repl import Repl
+
+    out = io.StringIO()
+    r = Repl(stdin=io.StringIO("PRGM\nGTO . 224\nLBL (i)\n"), stdout=out)
+    r.cmdloop()
+    assert r.calc.m.pc == 224
+    assert all(s.codes == (84,) for s in r.calc.m.steps[1:])
+    assert "nothing is keyed at step 224" in out.getvalue()
