@@ -32,10 +32,12 @@ def entry_value(e: Entry) -> Decimal:
     """The keyed number, exactly: typed mantissa × 10^exponent, with its sign."""
     mant = e.mantissa
     v = Decimal(mant) if mant not in ("", ".") else ZERO
+    if not v:
+        return ZERO  # the canonical zero, whatever was typed (0.000, 00)
     if e.has_exp:
         ex = int(e.exp_digits)
         v = v.scaleb(-ex if e.exp_negative else ex)
-    return -v if e.negative and v else v
+    return -v if e.negative else v
 
 
 def _typed_zero(e: Entry) -> bool:
