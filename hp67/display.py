@@ -23,15 +23,32 @@ def _compose(neg: bool, mantissa: str, exp: str) -> str:
 
 
 def _sig_digits(a: Decimal, sig: int) -> tuple[str, int]:
-    """Round |a| > 0 to ``sig`` significant digits: (digit string, exponent)."""
+    """Round |a| > 0 to ``sig`` significant digits: (digit string, exponent).
+
+    A carry readjusts the exponent, except at exponent 99, where there is no
+    exponent 100: there the fewest extra digits that keep the mantissa below
+    10 are used instead (facts sheet section 3.3).  SCI, ENG and RND all
+    round through here.
+    """
     e = a.adjusted()
-    q = a.scaleb(-e).quantize(Decimal(1).scaleb(1 - sig), rounding=ROUND_HALF_UP)
+    m = a.scaleb(-e)
+    q = m.quantize(_UNITS[sig], rounding=ROUND_HALF_UP)
     if q >= 10:
-        e += 1
-        q = a.scaleb(-e).quantize(Decimal(1).scaleb(1 - sig), rounding=ROUND_HALF_UP)
+        if e < 99:
+            e += 1
+            m = a.scaleb(-e)
+            q = m.quantize(_UNITS[sig], rounding=ROUND_HALF_UP)
+        else:
+            while q >= 10:
+                sig += 1
+                q = m.quantize(_UNITS[sig], rounding=ROUND_HALF_UP)
     digits = "".join(map(str, q.as_tuple().digits))
     digits = (digits + "0" * sig)[:sig]
     return digits, e
+
+
+#: The unit in the last place of a mantissa with ``sig`` significant digits.
+_UNITS = {sig: Decimal(1).scaleb(1 - sig) for sig in range(1, 40)}
 
 
 def fix_decimals(a: Decimal, n: int) -> int:
@@ -51,8 +68,6 @@ def round_fix(a: Decimal, n: int) -> Decimal:
 
 def _full(neg: bool, a: Decimal) -> str:
     digits, e = _sig_digits(a, 10)
-    if e > 99:
-        digits, e = "9" * 10, 99
     return _compose(neg, digits[0] + "." + digits[1:], _exp_field(e))
 
 
@@ -80,8 +95,6 @@ def format_value(v: Decimal, mode: str = FIX, digits: int = 2) -> str:
         return _compose(False, "0." + "0" * digits, " 00")
     ds, e = _sig_digits(a, digits + 1)
     if mode == SCI:
-        if e > 99:  # no three-digit exponent: show the digits cut, not rounded up
-            ds, e = "9" * (digits + 1), 99
         return _compose(neg, ds[0] + "." + ds[1:], _exp_field(e))
     ee = (e // 3) * 3
     lead = e - ee + 1

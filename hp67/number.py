@@ -49,7 +49,17 @@ _div = CTX10.divide
 
 
 class _Overflow:
-    """Set when a result saturates; a running program halts on it."""
+    """The result-overflow signal (facts sheet section 3.4).
+
+    :func:`clamp` sets ``hit`` when an operation's result is beyond the range
+    and is replaced by +-9.999999999E99.  The run loop reads it after every
+    step: an overflowing step halts a running program like an R/S step, and
+    the loop clears it when it starts.  Saturations that are not result
+    overflows go through :func:`saturate` or :func:`in_range` and leave it
+    alone: keyed numbers (5.1), the Sigma+ registers (8.4), storage arithmetic
+    (an Error instead, 8.2).  A result that is exactly 9.999999999E99 is in
+    range and does not set it.
+    """
 
     __slots__ = ("hit",)
 
@@ -60,8 +70,28 @@ class _Overflow:
 OVERFLOW = _Overflow()
 
 
+def in_range(v: Decimal) -> tuple[Decimal, bool]:
+    """Round ``v`` and saturate it quietly: ``(value, overflowed)``."""
+    v = _plus10(v)
+    if v.is_infinite():
+        return (MAX if v > 0 else -MAX), True
+    if not v:
+        return ZERO, False
+    a = v.adjusted()
+    if a > 99:
+        return (MAX if v > 0 else -MAX), True
+    if a < -99:
+        return ZERO, False
+    return v, False
+
+
+def saturate(v: Decimal) -> Decimal:
+    """Round ``v`` to 10 digits and into the range, without the overflow signal."""
+    return in_range(v)[0]
+
+
 def clamp(v: Decimal) -> Decimal:
-    """Round ``v`` to 10 digits and apply overflow/underflow; no Error."""
+    """An operation's result: round to 10 digits, saturate, signal an overflow."""
     v = _plus10(v)
     if v.is_infinite():
         OVERFLOW.hit = True
@@ -75,21 +105,6 @@ def clamp(v: Decimal) -> Decimal:
     if a < -99:
         return ZERO
     return v
-
-
-def in_range(v: Decimal) -> tuple[Decimal, bool]:
-    """Round ``v``; return ``(value, overflowed)`` (for register arithmetic)."""
-    v = _plus10(v)
-    if v.is_infinite():
-        return (MAX if v > 0 else -MAX), True
-    if not v:
-        return ZERO, False
-    a = v.adjusted()
-    if a > 99:
-        return (MAX if v > 0 else -MAX), True
-    if a < -99:
-        return ZERO, False
-    return v, False
 
 
 def num(text: str | int | Decimal) -> Decimal:

@@ -298,7 +298,7 @@ def op_rnd(m: Machine, _arg: Any) -> None:
     """RND: round X to the display setting; LAST X <- X."""
     v = disp.round_display(m.x, m.fmt, m.digits)
     m.lastx = m.x
-    m.x = N.clamp(v)
+    m.x = v
 
 
 # --- registers ----------------------------------------------------------------
@@ -413,9 +413,10 @@ def op_isz(m: Machine, r: int | None) -> int | None:
 def _sigma(m: Machine, sign: int) -> None:
     # The squares and the product are added before the range check: after
     # 1E60 ENTER 1E60 Σ+ Σ- the registers hold -9.999999999E99, not 0 (facts 8.1).
+    # Each of S4-S9 saturates on its own, quietly: no Error, no program halt (8.4).
     r = m.regs
     x, y = m.x, m.y
-    c = N.clamp
+    c = N.saturate
     mul = N.CTX10.multiply
     add = N.firmware_add if sign > 0 else N.firmware_sub
     s4 = c(add(r[14], x))
@@ -451,11 +452,14 @@ def op_mean(m: Machine, _arg: Any) -> None:
 
 
 def _sdev(sum_sq: Decimal, total: Decimal, n: Decimal) -> Decimal:
-    num = N.sub(sum_sq, N.div(N.mul(total, total), n))
-    q = N.div(num, N.sub(n, ONE))
-    if q < 0:
-        raise CalcError("negative variance")
-    return N.sqrt(q)
+    """sqrt(|sum_sq - total^2/n| / (n - 1)) (facts 8.4).
+
+    The square and the quotients are rounded to 10 digits but not limited to
+    the range, and a negative variance is taken by its absolute value.
+    """
+    mul, div = N.CTX10.multiply, N.CTX10.divide
+    num = N.firmware_sub(sum_sq, div(mul(total, total), n))
+    return N.sqrt(abs(div(num, N.firmware_sub(n, ONE))))
 
 
 def op_sdev(m: Machine, _arg: Any) -> None:

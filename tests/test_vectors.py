@@ -36,4 +36,4 @@ def test_vector(vector):
 
 
 def test_vector_count():
-    assert sum(1 for _ in _all()) == 3007
+    assert sum(1 for _ in _all()) == 7066  # first set 3007, second set 3953, edges 106
