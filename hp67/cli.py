@@ -277,7 +277,28 @@ def build_parser() -> argparse.ArgumentParser:
     from . import commands
 
     commands.register(sub)
+
+    w = sub.add_parser("web", help="the HP-67 in the browser (needs pip install '.[web]')")
+    w.add_argument("--port", type=int, default=6767, help="port on 127.0.0.1 (default 6767; 0 picks one)")
+    w.add_argument("--host", default=None, help="listen on this address instead of 127.0.0.1 (warns)")
+    w.add_argument("--no-browser", action="store_true", help="do not open the default browser")
+    w.add_argument("--state", metavar="FILE", default=None,
+                   help="the autosave file (default ~/.hp67/state.json, shared with hp67 repl)")
+    w.add_argument("--no-autosave", action="store_true",
+                   help="do not restore the state at start nor save it on exit")
+    w.set_defaults(func=cmd_web)
     return p
+
+
+def cmd_web(args: argparse.Namespace) -> int:
+    """``hp67 web``: imported only when asked for, so hp67 works without the extra."""
+    try:
+        from .interfaces.web.server import cmd_web as run
+    except ImportError as e:
+        if e.name not in ("flask", "werkzeug", "jinja2"):
+            raise
+        raise InputError(f"hp67 web needs the web extra: pip install '.[web]' (no module {e.name!r})") from None
+    return run(args)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -1,0 +1,87 @@
+"""``hp67 web``: serve the faceplate on loopback, open the browser, save on Ctrl-C."""
+
+from __future__ import annotations
+
+import ipaddress
+import os
+import sys
+import threading
+import webbrowser
+from pathlib import Path
+
+from werkzeug.serving import make_server
+
+from . import bridge as hp
+from .app import create_app
+from .session import Session
+
+DEFAULT_PORT = 6767
+
+
+def _say(text: str) -> None:
+    sys.stdout.write(text + "\n")
+    sys.stdout.flush()
+
+
+def _is_loopback(host: str) -> bool:
+    if host == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host.strip("[]")).is_loopback
+    except ValueError:
+        return False
+
+
+def restore(state: Path) -> Session:
+    """The session from the autosave file, as the REPL restores it (a bad file is kept aside)."""
+    if not state.is_file():
+        return Session()
+    try:
+        calc, number = hp.restore_state(state)
+    except hp.InputError as e:
+        kept = state.with_name(state.name + ".unreadable")
+        try:
+            os.replace(state, kept)
+            where = f"; it is kept as {kept}"
+        except OSError:
+            where = ""
+        _say(f"warning: could not restore {e}{where}; starting fresh")
+        return Session()
+    _say(f"(restored the state saved in {state})")
+    return Session(calc, number)
+
+
+def cmd_web(args) -> int:
+    """``hp67 web [--port N] [--host H] [--no-browser] [--state FILE] [--no-autosave]``."""
+    host = args.host or "127.0.0.1"
+    if not _is_loopback(host):
+        _say(f"warning: --host {host} makes the calculator reachable from other machines; "
+             "anyone who can reach it can press its keys and load cards")
+    autosave = not args.no_autosave
+    state = Path(args.state or hp.DEFAULT_STATE).expanduser()
+    session = restore(state) if autosave else Session()
+    try:
+        server = make_server(host, args.port, create_app(), threaded=True)
+    except OSError as e:
+        raise hp.InputError(f"cannot listen on {host}:{args.port} ({e.strerror or e})") from None
+    port = server.server_port
+    server.app = create_app(session, host=host, port=port)
+    shown = f"[{host}]" if ":" in host else host
+    url = f"http://{shown}:{port}/"
+    _say(f"hp67 web: serving the HP-67 on {url}  (Ctrl-C stops it)")
+    if not args.no_browser:
+        threading.Thread(target=webbrowser.open, args=(url,), daemon=True).start()
+    try:
+        server.serve_forever()
+    except KeyboardInterrupt:
+        _say("")
+    finally:
+        server.server_close()
+        session.stop(wait=2.0)
+        if autosave:
+            try:
+                session.save(state)
+                _say(f"(state saved to {state})")
+            except OSError as e:
+                _say(f"warning: could not save the state to {state}: {e.strerror or e}")
+    return 0

@@ -1,0 +1,261 @@
+"""One calculator behind a lock, with programs run in a worker thread.
+
+Every key press runs in a worker thread, so a key that starts a program
+returns at once while the page polls :meth:`Session.snapshot`.  While a
+program runs the display shows what the HP-67 shows: blank, or the value of
+a PAUSE (about 1 s) or -x- (about 5 s); ``fast`` skips that waiting.  A key
+pressed while a program runs stops it and is not executed (facts sheet,
+"pressing any key while a program runs stops it").
+"""
+
+from __future__ import annotations
+
+import threading
+from pathlib import Path
+
+from . import bridge as hp
+from . import library
+
+BLANK = " " * 15
+PAUSE_SECONDS = {"PAUSE": 1.0, "-x-": 5.0}
+TAPE_KEEP = 1000  # the newest tape items kept (a PAUSE loop in fast mode would grow it forever)
+MAX_KEYS = 200  # keys in one request
+
+
+class _Stopped(Exception):
+    """Raised from the step hook to stop a run before the next step."""
+
+
+class Busy(hp.InputError):
+    """A request that needs the calculator idle came while a program runs."""
+
+
+class Session:
+    """The calculator of a local, single-user server."""
+
+    def __init__(self, calc: hp.Calculator | None = None, program_number: int | None = None) -> None:
+        self.lock = threading.RLock()
+        self.calc = calc or hp.Calculator()
+        self.calc.max_steps = None  # a runaway runs until stopped, as on the HP-67
+        self.fast = False
+        self.card: hp.Card | None = None  # the last program card loaded (comments, labels, title)
+        self.card_name = ""
+        self.program_number = program_number
+        self.message = ""
+        self.serial = 0
+        self._worker: threading.Thread | None = None
+        self._stop = threading.Event()
+        self._shown: str | None = None  # the PAUSE / -x- display while running
+
+    # --- running ------------------------------------------------------------------------
+
+    @property
+    def running(self) -> bool:
+        w = self._worker
+        return w is not None and w.is_alive()
+
+    def press(self, keys: list[str], wait: float = 0.5) -> bool:
+        """Press keys in order (each once the previous has finished).
+
+        Returns False when a program was running: it is stopped and the keys
+        are not pressed.  Waits up to ``wait`` seconds for the keys to finish.
+        """
+        if not isinstance(keys, list) or not all(isinstance(k, str) for k in keys):
+            raise hp.InputError("keys must be a list of key tokens")
+        if len(keys) > MAX_KEYS:
+            raise hp.InputError(f"at most {MAX_KEYS} keys in one request")
+        bad = [k for k in keys if k not in hp.TOKENS]
+        if bad:
+            raise hp.InputError(f"unknown key {bad[0]!r} (keys: {' '.join(hp.TOKENS)})")
+        with self.lock:
+            if self.running:
+                self._request_stop()
+                stopped = False
+            else:
+                self._stop.clear()
+                self.message = ""
+                self._worker = threading.Thread(target=self._press_keys, args=(list(keys),),
+                                                name="hp67-run", daemon=True)
+                self._worker.start()
+                stopped = True
+        self.wait(wait)
+        return stopped
+
+    def wait(self, timeout: float | None) -> bool:
+        """Wait for a run to finish; True when the calculator is idle."""
+        w = self._worker
+        if w is not None:
+            w.join(timeout)
+        return not self.running
+
+    def stop(self, wait: float = 2.0) -> bool:
+        """Stop a running program (the stop control); True when it has stopped."""
+        self._request_stop()
+        return self.wait(wait)
+
+    def _request_stop(self) -> None:
+        self._stop.set()
+        self.calc.m.stop_requested = True
+
+    def _press_keys(self, keys: list[str]) -> None:
+        calc = self.calc
+        m = calc.m
+        m.on_show = self._on_show
+        m.on_progress = self._on_progress
+        # A program holding a PAUSE or -x- is stopped right after the pause it shows;
+        # any other run is stopped within a few thousand steps (the loop's check).
+        pauses = any(s.codes in hp.PAUSE_CODES for s in m.steps)
+        m.on_step = self._on_step if pauses else None
+        try:
+            for k in keys:
+                if self._stop.is_set():
+                    break
+                calc.last_stop = None
+                try:
+                    calc.press(k)
+                except _Stopped:
+                    m.halted()
+                    calc.last_stop = hp.INTERRUPTED
+                self._report(calc.last_stop)
+        except Exception as e:  # noqa: BLE001 - an emulator bug: one message, the server goes on
+            self.message = f"internal error ({type(e).__name__}: {e}); the state is kept"
+        finally:
+            m.on_show = m.on_step = m.on_progress = None
+            self._shown = None
+            with self.lock:
+                self.serial += 1
+
+    def _on_show(self, item) -> None:
+        m = self.calc.m
+        if len(m.tape) > 2 * TAPE_KEEP:
+            del m.tape[:-TAPE_KEEP]
+        self.serial += 1
+        seconds = PAUSE_SECONDS.get(item.kind)
+        if seconds is None or self.fast:
+            return
+        self._shown = item.display
+        if self._stop.wait(seconds):
+            m.stop_requested = True
+        self._shown = None
+
+    def _on_progress(self, m) -> None:
+        if self._stop.is_set():
+            m.stop_requested = True  # a stop asked for just before the run began
+
+    def _on_step(self, m, pc, _ins) -> None:
+        if self._stop.is_set():
+            m.pc = pc  # this step has not run
+            raise _Stopped
+
+    def _report(self, why: str | None) -> None:
+        m = self.calc.m
+        if why == hp.INTERRUPTED:
+            self.message = f"stopped at step {m.pc:03d}"
+        elif why == hp.ERROR:
+            self.message = f"Error at step {m.pc:03d} ({m.steps[m.pc].mnemonic})"
+        elif why == hp.CARD:
+            self.message = "W/DATA: Crd, waiting for a card (Write data card passes one)"
+        elif why == hp.LIMIT:
+            self.message = f"stopped after the step limit at step {m.pc:03d}"
+
+    def idle(self) -> None:
+        """Refuse (Busy) while a program runs: for requests that change the state."""
+        if self.running:
+            raise Busy("a program is running: stop it first (any key or the stop control)")
+
+    # --- cards ---------------------------------------------------------------------------
+
+    def load_program(self, card: hp.Card, name: str) -> None:
+        with self.lock:
+            self.idle()
+            hp.load_into(self.calc, card)
+            self.calc.pending = ()
+            self.card = card
+            self.card_name = name
+            self.program_number = library.identify(card.instructions)
+            self.message = f"read program card {name}: {len(card.steps)} steps, " \
+                           f"{hp.describe_status(card)}"
+            self.serial += 1
+
+    def load_data(self, card: hp.DataCard, name: str) -> None:
+        with self.lock:
+            self.idle()
+            self.calc.pending = ()
+            hp.load_data(self.calc, card)
+            self.message = f"read data card {name}: {len(card.regs)} registers"
+            self.serial += 1
+
+    def load_text(self, text: str, name: str) -> None:
+        """An uploaded card or listing; a bad one leaves the calculator untouched."""
+        with self.lock:
+            self.idle()
+            card = hp.parse_card(text, name)
+            if isinstance(card, hp.DataCard):
+                self.load_data(card, name)
+            else:
+                self.load_program(card, name)
+
+    def program_card_text(self) -> tuple[str, str]:
+        """(file name, text) of program memory as a program card."""
+        with self.lock:
+            self.idle()
+            c = hp.from_machine(self.calc.m)
+            if not c.steps:
+                raise hp.InputError("program memory is empty: nothing to write")
+            comments = self.card_comments()
+            if comments is not None and self.card is not None:
+                c.title, c.source, c.labels = self.card.title, self.card.source, dict(self.card.labels)
+                for st, text in zip(c.steps, comments, strict=False):
+                    st.comment = text
+            stem = Path(self.card_name).stem if comments is not None and self.card_name else "program"
+            return f"{stem}.hp67", hp.format_card(c)
+
+    def data_card_text(self) -> tuple[str, str]:
+        """(file name, text) of the 26 registers as a W/DATA data card (passes Crd)."""
+        with self.lock:
+            self.idle()
+            m = self.calc.m
+            text = hp.format_data({name: m.regs[i] for i, name in enumerate(hp.REG_NAMES)})
+            if m.crd:
+                m.crd = False  # the card W/DATA was waiting for has been passed
+                self.message = "W/DATA wrote the data card"
+            self.serial += 1
+            return "data.hp67", text
+
+    def card_comments(self) -> list[str] | None:
+        """The loaded card's step comments, while memory still holds exactly that program."""
+        card = self.card
+        if card is None:
+            return None
+        steps = self.calc.m.steps
+        ins = card.instructions
+        n = len(ins)
+        if any(steps[i + 1] is not s for i, s in enumerate(ins)) or \
+                any(steps[i].codes != (84,) for i in range(n + 1, hp.N_STEPS + 1)):
+            return None
+        return [s.comment for s in card.steps]
+
+    def check(self) -> dict:
+        with self.lock:
+            self.idle()
+            number = library.identify(list(self.calc.m.steps[1:])) or self.program_number
+            if number is None:
+                raise hp.InputError("program memory holds no TM-78678 program: load program 1-6 first")
+            return library.run_checks(number, self.calc)
+
+    # --- the rest --------------------------------------------------------------------------
+
+    def reset(self) -> None:
+        with self.lock:
+            self.idle()
+            self.calc = hp.Calculator()
+            self.calc.max_steps = None
+            self.card = None
+            self.card_name = ""
+            self.program_number = None
+            self.message = "reset: the calculator was switched off and on"
+            self.serial += 1
+
+    def save(self, path: Path) -> None:
+        with self.lock:
+            hp.save_state(self.calc, self.program_number, path)
