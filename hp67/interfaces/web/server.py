@@ -9,7 +9,7 @@ import threading
 import webbrowser
 from pathlib import Path
 
-from werkzeug.serving import make_server
+from werkzeug.serving import WSGIRequestHandler, make_server
 
 from . import bridge as hp
 from .app import create_app
@@ -30,6 +30,21 @@ def _is_loopback(host: str) -> bool:
         return ipaddress.ip_address(host.strip("[]")).is_loopback
     except ValueError:
         return False
+
+
+def host_warning(host: str) -> str | None:
+    """The warning ``--host`` gives when the address is not loopback."""
+    if _is_loopback(host):
+        return None
+    return (f"warning: --host {host} makes the calculator reachable from other machines; "
+            "anyone who can reach it can press its keys and load cards")
+
+
+class _QuietHandler(WSGIRequestHandler):
+    """No access log line per request (errors are still reported)."""
+
+    def log_request(self, code="-", size="-") -> None:
+        pass
 
 
 def restore(state: Path) -> Session:
@@ -54,14 +69,14 @@ def restore(state: Path) -> Session:
 def cmd_web(args) -> int:
     """``hp67 web [--port N] [--host H] [--no-browser] [--state FILE] [--no-autosave]``."""
     host = args.host or "127.0.0.1"
-    if not _is_loopback(host):
-        _say(f"warning: --host {host} makes the calculator reachable from other machines; "
-             "anyone who can reach it can press its keys and load cards")
+    warning = host_warning(host)
+    if warning:
+        _say(warning)
     autosave = not args.no_autosave
     state = Path(args.state or hp.DEFAULT_STATE).expanduser()
     session = restore(state) if autosave else Session()
     try:
-        server = make_server(host, args.port, create_app(), threaded=True)
+        server = make_server(host, args.port, create_app(), threaded=True, request_handler=_QuietHandler)
     except OSError as e:
         raise hp.InputError(f"cannot listen on {host}:{args.port} ({e.strerror or e})") from None
     port = server.server_port
