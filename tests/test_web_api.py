@@ -380,29 +380,40 @@ def test_web_without_flask_says_to_install_the_extra(monkeypatch):
         cli.cmd_web(cli.build_parser().parse_args(["web", "--no-browser"]))
 
 
-def test_hp67_web_serves_on_loopback_and_saves_on_ctrl_c(tmp_path):
-    """The real command: URL on 127.0.0.1, keys over HTTP, Ctrl-C saves the state file."""
+def _serve(tmp_path, state, body: dict) -> tuple[dict, str]:
+    """Start ``hp67 web``, post ``body`` to /api/press, stop it with Ctrl-C: (answer, stdout)."""
     import urllib.request
 
-    state = tmp_path / "state.json"
     env = dict(os.environ, PYTHONPATH=str(ROOT))
     p = subprocess.Popen([sys.executable, "-m", "hp67", "web", "--no-browser", "--port", "0",
                           "--state", str(state)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                          text=True, env=env, cwd=tmp_path)
     try:
-        line = p.stdout.readline()
+        first = p.stdout.readline()
+        line = first if "serving" in first else p.stdout.readline()
         assert "serving the HP-67 on http://127.0.0.1:" in line, line + p.stderr.read()
         url = line.split(" on ", 1)[1].split()[0]
-        req = urllib.request.Request(url + "api/press", data=json.dumps({"keys": ["2", "ENTER", "3", "+"]}).encode(),
+        req = urllib.request.Request(url + "api/press", data=json.dumps(body).encode(),
                                      headers={"Content-Type": "application/json"})
         with urllib.request.urlopen(req, timeout=30) as r:
-            assert json.loads(r.read())["display"] == " 5.00          "
+            answer = json.loads(r.read())
         p.send_signal(signal.SIGINT)
         out, err = p.communicate(timeout=30)
     finally:
         if p.poll() is None:
             p.kill()
     assert p.returncode == 0, err
+    return answer, first + line + out
+
+
+def test_hp67_web_serves_on_loopback_saves_on_ctrl_c_and_restores(tmp_path):
+    """The real command: URL on 127.0.0.1, keys over HTTP, Ctrl-C saves the state file."""
+    state = tmp_path / "state.json"
+    answer, out = _serve(tmp_path, state, {"keys": ["2", "ENTER", "3", "+"]})
+    assert answer["display"] == " 5.00          "
     assert f"state saved to {state}" in out
     saved = json.loads(state.read_text(encoding="utf-8"))
     assert saved["x"] == "5" and saved["format"] == "hp67-state 1"
+    answer, out = _serve(tmp_path, state, {"keys": ["ENTER", "*"]})
+    assert f"restored the state saved in {state}" in out
+    assert answer["display"] == " 25.00         "

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import ipaddress
 import os
+import signal
 import sys
 import threading
 import webbrowser
@@ -66,6 +67,21 @@ def restore(state: Path) -> Session:
     return Session(calc, number)
 
 
+def _interrupt(_sig, _frame) -> None:
+    raise KeyboardInterrupt
+
+
+def _stop_on_signals() -> dict:
+    """Ctrl-C and SIGTERM stop the server cleanly (even where SIGINT was ignored,
+    as in a job started in the background by a script)."""
+    if threading.current_thread() is not threading.main_thread():
+        return {}
+    old = {}
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        old[sig] = signal.signal(sig, _interrupt)
+    return old
+
+
 def cmd_web(args) -> int:
     """``hp67 web [--port N] [--host H] [--no-browser] [--state FILE] [--no-autosave]``."""
     host = args.host or "127.0.0.1"
@@ -86,11 +102,14 @@ def cmd_web(args) -> int:
     _say(f"hp67 web: serving the HP-67 on {url}  (Ctrl-C stops it)")
     if not args.no_browser:
         threading.Thread(target=webbrowser.open, args=(url,), daemon=True).start()
+    old = _stop_on_signals()
     try:
         server.serve_forever()
     except KeyboardInterrupt:
         _say("")
     finally:
+        for sig, handler in old.items():
+            signal.signal(sig, handler)
         server.server_close()
         session.stop(wait=2.0)
         if autosave:

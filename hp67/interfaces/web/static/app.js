@@ -44,8 +44,37 @@
     cells.push(parts);
   }
 
-  function showDisplay(text) {
+  // While a program runs the HP-67's firmware switches the display on and off,
+  // and what lights then is working data, not a number (users describe it as
+  // flashing gibberish): drawn here as random segments, blank half the time.
+  let flicker = null;
+  let flickerOn = false;
+  function startFlicker() {
+    if (flicker) return;
+    flicker = setInterval(() => {
+      flickerOn = !flickerOn;
+      for (let i = 0; i < 15; i++) {
+        const bits = flickerOn ? Math.floor(Math.random() * 256) : 0;
+        Object.keys(SHAPES).forEach((name, j) => cells[i][name].classList.toggle("on", !!(bits & (1 << j))));
+        cells[i].dp.classList.toggle("on", false);
+      }
+    }, 160);
+  }
+  function stopFlicker() {
+    if (flicker) clearInterval(flicker);
+    flicker = null;
+  }
+
+  function showDisplay(text, runningBlank) {
     text = (text + " ".repeat(15)).slice(0, 15);
+    display.dataset.running = runningBlank ? "1" : "0";
+    if (runningBlank) {
+      display.dataset.display = text;
+      display.setAttribute("aria-label", "display: a program is running");
+      startFlicker();
+      return;
+    }
+    stopFlicker();
     display.dataset.display = text;
     display.setAttribute("aria-label", "display " + (text.trim() || "blank"));
     for (let i = 0; i < 15; i++) {
@@ -131,8 +160,8 @@
   let lastMessage = null;
 
   function render(st, fromAction) {
-    showDisplay(st.display);
     running = !!st.running;
+    showDisplay(st.display, running && !st.display.trim());
     $("running").hidden = !running;
     $("pending").textContent = st.pending || "–";
     $("mode").textContent = st.mode;
@@ -226,8 +255,14 @@
     for (const el of document.querySelectorAll(".card-label")) {
       const up = el.dataset.label;
       const lo = up.toLowerCase();
-      el.textContent = [labels[up], labels[lo]].filter(Boolean).join(" / ");
-      el.title = el.textContent;
+      const top = document.createElement("span");
+      top.className = "card-lo";
+      top.textContent = labels[lo] || "";
+      const bottom = document.createElement("span");
+      bottom.className = "card-up";
+      bottom.textContent = labels[up] || "";
+      el.replaceChildren(top, bottom);
+      el.title = [labels[up] && `${up}: ${labels[up]}`, labels[lo] && `${lo}: ${labels[lo]}`].filter(Boolean).join("\n");
     }
     $("card-name").textContent = card.name ? `${card.name} — ${card.title}` : "card slot — drop a card here";
     $("listing-title").textContent = card.program ? `(program ${card.program})` : "";

@@ -1,0 +1,213 @@
+"""``hp67 web`` in a real browser: headless Chromium driven by Selenium.
+
+Needs the web extra and Debian's chromium + chromium-driver (``.ci/run``
+installs them); without them every test here is skipped, saying why.  The
+expected displays come from the vectors README (`·5.00··········`) and the
+calculator itself (`hp67 keys` for the same keys); the roots from the paper
+through programs/program4.toml.
+
+Set HP67_SCREENSHOT=docs/web-faceplate.png to write the screenshot there.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import threading
+import tomllib
+from decimal import ROUND_HALF_UP, Decimal
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("flask", reason="the web extra is not installed: pip install '.[web]'")
+pytest.importorskip("selenium", reason="selenium is not installed: pip install '.[web]'")
+
+CHROMIUM = os.environ.get("HP67_CHROMIUM") or shutil.which("chromium") or shutil.which("chromium-browser")
+DRIVER = os.environ.get("HP67_CHROMEDRIVER") or shutil.which("chromedriver")
+if not (CHROMIUM and DRIVER):
+    pytest.skip("no Chromium and ChromeDriver on this machine (apt-get install -y chromium chromium-driver): "
+                "the browser tests are skipped", allow_module_level=True)
+
+from selenium import webdriver  # noqa: E402
+from selenium.common.exceptions import WebDriverException  # noqa: E402
+from selenium.webdriver.chrome.service import Service  # noqa: E402
+from selenium.webdriver.common.by import By  # noqa: E402
+from selenium.webdriver.common.keys import Keys  # noqa: E402
+from selenium.webdriver.support.ui import Select, WebDriverWait  # noqa: E402
+from werkzeug.serving import make_server  # noqa: E402
+
+from hp67.interfaces.web.app import create_app  # noqa: E402
+from hp67.interfaces.web.session import Session  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+P4 = tomllib.loads((ROOT / "programs" / "program4.toml").read_text(encoding="utf-8"))
+P4_CASE = P4["check"][0]
+WAIT = 60  # seconds a step may take before the test gives up (not a timing assertion)
+
+
+@pytest.fixture(scope="module")
+def server():
+    session = Session()
+    srv = make_server("127.0.0.1", 0, create_app(), threaded=True)
+    srv.app = create_app(session, port=srv.server_port)
+    t = threading.Thread(target=srv.serve_forever, daemon=True)
+    t.start()
+    yield session, f"http://127.0.0.1:{srv.server_port}/"
+    session.stop(wait=5)
+    srv.shutdown()
+    srv.server_close()
+
+
+@pytest.fixture(scope="module")
+def driver():
+    opts = webdriver.ChromeOptions()
+    opts.binary_location = CHROMIUM
+    profile = tempfile.mkdtemp(prefix="hp67-chromium-")
+    for a in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+              "--disable-background-networking", "--disable-component-update", "--disable-sync",
+              "--disable-dev-shm-usage", f"--user-data-dir={profile}", "--window-size=1400,1000"):
+        opts.add_argument(a)
+    try:
+        d = webdriver.Chrome(service=Service(executable_path=DRIVER), options=opts)
+    except WebDriverException as e:
+        pytest.skip(f"Chromium could not be started here ({e.msg}): the browser tests are skipped")
+    yield d
+    d.quit()
+    shutil.rmtree(profile, ignore_errors=True)
+
+
+@pytest.fixture
+def page(server, driver):
+    session, url = server
+    session.stop(wait=5)
+    session.reset()
+    session.fast = False
+    driver.get(url)
+    settle(driver)
+    return driver
+
+
+def settle(d) -> None:
+    """Wait until no request is in flight and no program runs."""
+    WebDriverWait(d, WAIT).until(lambda d: d.find_element(By.TAG_NAME, "body").get_attribute("data-busy") == "0")
+
+
+def display(d) -> str:
+    return d.find_element(By.ID, "display").get_attribute("data-display")
+
+
+def click(d, keys: list[str]) -> None:
+    for k in keys:
+        d.find_element(By.CSS_SELECTOR, f'[data-key="{k}"]').click()
+    settle(d)
+
+
+def hp67_keys(keys: list[str], card: str | None = None) -> str:
+    """What ``hp67 keys [--card CARD] KEYS`` prints (the command itself, run here)."""
+    cmd = [sys.executable, "-m", "hp67", "keys"] + (["--card", str(ROOT / "cards" / card)] if card else [])
+    out = subprocess.run(cmd + ["--"] + keys, capture_output=True, text=True, cwd=ROOT, timeout=120,
+                         env=dict(os.environ, PYTHONPATH=str(ROOT)))
+    assert out.returncode == 0, out.stderr
+    return out.stdout.rstrip("\n")
+
+
+def typed(value: str) -> str:
+    """A number as the single-keystroke map types it (n = CHS)."""
+    return value.lstrip("-") + ("n" if value.startswith("-") else "")
+
+
+def test_click_two_enter_three_plus(page):
+    keys = ["2", "ENTER", "3", "+"]
+    click(page, keys)
+    assert display(page) == " 5.00          " == hp67_keys(keys)
+
+
+def test_keyboard_two_enter_three_plus(page):
+    page.find_element(By.TAG_NAME, "body").send_keys("2", Keys.ENTER, "3", "+")
+    settle(page)
+    assert display(page) == " 5.00          "
+
+
+@pytest.mark.parametrize("keys", [
+    ["1", "EEX", "5", "CHS", "g", "DSP", "DSP", "3"],  # SCI, then DSP 3
+    ["9", "f", "9", "h", "6", "f", "4"],
+    ["7", "ENTER", "0", "/", "1"],  # Error, then the next key only clears it
+    ["f", "SST", "A", "PRGM", "RUN", "4", "h", "ENTER"],
+])
+def test_clicks_give_the_hp67_keys_display(page, keys):
+    click(page, keys)
+    assert display(page) == hp67_keys(keys)
+
+
+def test_program4_check_case(page):
+    Select(page.find_element(By.ID, "card-menu")).select_by_value("program4")
+    page.find_element(By.ID, "load-card").click()
+    settle(page)
+    assert "program4" in page.find_element(By.ID, "card-name").text
+    fast = page.find_element(By.ID, "fast")
+    fast.click()
+    WebDriverWait(page, WAIT).until(lambda d: d.find_element(By.ID, "fast").is_selected())
+    body = page.find_element(By.TAG_NAME, "body")
+    for reg, value in P4_CASE["inputs"].items():
+        body.send_keys(typed(value), "s", reg[1:])
+    settle(page)
+    click(page, ["A"])
+    keys = []
+    for reg, value in P4_CASE["inputs"].items():
+        keys += list(value.lstrip("-")) + (["CHS"] if value.startswith("-") else []) + ["STO", reg[1:]]
+    assert display(page) == hp67_keys(keys + ["A"], "program4.hp67")
+    for out in P4_CASE["outputs"]:
+        if out["where"][0] in "RS":
+            got = page.find_element(By.CSS_SELECTOR, f'#regs td[data-reg="{out["where"]}"]').text
+            d = len(out["paper"].split(".")[1])
+            q = Decimal(got).quantize(Decimal(1).scaleb(-d), rounding=ROUND_HALF_UP)
+            assert f"{abs(q) if not q else q:f}" == out["paper"], out["quantity"]
+    label = page.find_element(By.CSS_SELECTOR, '#regs td[data-reg="R0"] + td').text
+    assert label == next(x["symbol"] for x in P4["storage"] if x["register"] == "R0")
+    page.find_element(By.ID, "run-check").click()
+    WebDriverWait(page, WAIT).until(lambda d: "check cases pass" in d.find_element(By.ID, "check-out").text)
+    assert "1/1 check cases pass" in page.find_element(By.ID, "check-out").text
+    shot = os.environ.get("HP67_SCREENSHOT")
+    path = Path(shot) if shot else Path(tempfile.mkdtemp()) / "web-faceplate.png"
+    page.execute_script("window.scrollTo(0, 0)")
+    assert page.save_screenshot(str(path))
+    assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_prgm_step_shows_in_listing(page):
+    click(page, ["PRGM", "f", "SST", "A"])  # LBL A: 31 25 11 (vectors README)
+    cur = page.find_element(By.CSS_SELECTOR, "#listing li.current")
+    assert cur.get_attribute("data-step") == "1"
+    assert cur.text.startswith("001  31 25 11")
+    assert display(page) == " 001   31 25 11"
+    click(page, ["2"])
+    cur = page.find_element(By.CSS_SELECTOR, "#listing li.current")
+    assert cur.text.startswith("002  02")
+
+
+def test_bad_card_message(page, tmp_path):
+    click(page, ["4", "2"])
+    bad = tmp_path / "broken.hp67"
+    bad.write_text("format: hp67-card 1\n\n001  LBL A  31 25 11\n002  FROB  99\n", encoding="utf-8")
+    page.find_element(By.ID, "card-file").send_keys(str(bad))
+    WebDriverWait(page, WAIT).until(lambda d: "broken.hp67" in d.find_element(By.ID, "message").text)
+    settle(page)
+    msg = page.find_element(By.ID, "message")
+    assert msg.text.startswith("broken.hp67:4:") and "error" in msg.get_attribute("class")
+    assert display(page) == hp67_keys(["4", "2"])  # the calculator is untouched
+
+
+def test_running_display_and_stop_control(page):
+    click(page, ["PRGM", "f", "SST", "A", "GTO", "A", "RUN"])  # LBL A GTO A: runs until stopped
+    page.find_element(By.CSS_SELECTOR, '[data-key="A"]').click()
+    WebDriverWait(page, WAIT).until(lambda d: d.find_element(By.ID, "display").get_attribute("data-running") == "1")
+    assert display(page) == " " * 15
+    page.find_element(By.ID, "stop").click()
+    settle(page)
+    assert page.find_element(By.ID, "display").get_attribute("data-running") == "0"
+    assert page.find_element(By.ID, "message").text.startswith("stopped at step")
+    assert display(page) == " 0.00          "
