@@ -70,16 +70,16 @@ class Session:
         with self.lock:
             if self.running:
                 self._request_stop()
-                stopped = False
+                pressed = False
             else:
                 self._stop.clear()
                 self.message = ""
                 self._worker = threading.Thread(target=self._press_keys, args=(list(keys),),
                                                 name="hp67-run", daemon=True)
                 self._worker.start()
-                stopped = True
+                pressed = True
         self.wait(wait)
-        return stopped
+        return pressed
 
     def wait(self, timeout: float | None) -> bool:
         """Wait for a run to finish; True when the calculator is idle."""
@@ -157,6 +157,11 @@ class Session:
             self.message = "W/DATA: Crd, waiting for a card (Write data card passes one)"
         elif why == hp.LIMIT:
             self.message = f"stopped after the step limit at step {m.pc:03d}"
+
+    @property
+    def shown(self) -> str | None:
+        """The PAUSE / -x- display showing now (None: the running display)."""
+        return self._shown
 
     def idle(self) -> None:
         """Refuse (Busy) while a program runs: for requests that change the state."""

@@ -23,7 +23,7 @@ def snapshot(s: Session) -> dict:
         base = {"serial": s.serial, "fast": s.fast, "message": s.message,
                 "tape_length": len(m.tape)}
         if s.running:
-            shown = s._shown
+            shown = s.shown
             return {**base, "running": True, "display": shown if shown is not None else BLANK,
                     "pending": "", "mode": "PRGM" if m.prgm else "RUN", "tape": _tape(m)}
         return {**base, "running": False, "display": calc.display(),
