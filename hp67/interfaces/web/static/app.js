@@ -67,7 +67,7 @@
 
   function showDisplay(text, runningBlank) {
     text = (text + " ".repeat(15)).slice(0, 15);
-    display.dataset.running = runningBlank ? "1" : "0";
+    display.dataset.running = running ? "1" : "0";
     if (runningBlank) {
       display.dataset.display = text;
       display.setAttribute("aria-label", "display: a program is running");
@@ -232,7 +232,12 @@
       if (s.n === st.pc) { li.classList.add("current"); li.setAttribute("aria-current", "step"); cur = li; }
       ol.appendChild(li);
     }
-    if (cur) cur.scrollIntoView({ block: "nearest" });
+    if (cur) {  // scroll the listing only, never the page
+      const top = cur.offsetTop;
+      if (top < ol.scrollTop || top + cur.offsetHeight > ol.scrollTop + ol.clientHeight) {
+        ol.scrollTop = Math.max(0, top - ol.clientHeight / 2);
+      }
+    }
   }
 
   let tapeLength = -1;
