@@ -370,14 +370,12 @@ def test_fuzz_requests_leave_the_server_answering(requests):
 # --- the command ---------------------------------------------------------------------------------
 
 
-def test_web_without_flask_says_to_install_the_extra(monkeypatch):
-    from hp67 import cli
-
-    for name in [m for m in sys.modules if m.startswith("hp67.interfaces.web")]:
+def test_web_without_flask_says_to_install_the_extra(monkeypatch, capsys):
+    for name in [m for m in sys.modules if m.startswith("hp67.interfaces.web.") and m != hp.__name__]:
         monkeypatch.delitem(sys.modules, name)
     monkeypatch.setitem(sys.modules, "flask", None)
-    with pytest.raises(hp.InputError, match=r"pip install '\.\[web\]'"):
-        cli.cmd_web(cli.build_parser().parse_args(["web", "--no-browser"]))
+    assert hp.cli_main(["web", "--no-browser"]) == 2
+    assert "hp67 web needs the web extra: pip install '.[web]'" in capsys.readouterr().err
 
 
 def _serve(tmp_path, state, body: dict) -> tuple[dict, str]:

@@ -14,6 +14,7 @@ from ... import card as cardmod
 from ...card import Card, DataCard, format_card, format_data, from_machine
 from ...checkcases import load_program_data, program_files, run_case
 from ...cli import describe_status
+from ...cli import main as cli_main
 from ...errors import CardError, InputError
 from ...keyboard import KEY_CODES, SWITCH, TOKENS, Calculator
 from ...number import to_vector
@@ -26,7 +27,7 @@ from ...vm import CARD, ERROR, INTERRUPTED, LIMIT
 __all__ = [
     "CARD", "DEFAULT_STATE", "ERROR", "INTERRUPTED", "KEYSTROKES", "KEY_CODES", "LIMIT", "N_STEPS",
     "REG_INDEX", "REG_NAMES", "SWITCH", "TOKENS", "Calculator", "Card", "CardError", "DataCard",
-    "InputError", "cards_dir", "describe_status", "format_card", "format_data", "from_machine",
+    "InputError", "cards_dir", "cli_main", "describe_status", "format_card", "format_data", "from_machine",
     "load_card_file", "load_data", "load_into", "load_program_data", "parse_card", "pending_text",
     "program_files", "restore_state", "run_case", "save_state", "step_text", "to_vector",
 ]
