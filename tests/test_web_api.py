@@ -307,6 +307,29 @@ def test_security_headers(web):
     assert r.headers["X-Content-Type-Options"] == "nosniff"
 
 
+def test_restore_reattaches_a_shipped_card(tmp_path):
+    from hp67.interfaces.web.server import restore
+
+    calc = hp.Calculator()
+    hp.load_into(calc, hp.load_card_file(ROOT / "cards" / "program4.hp67"))
+    hp.save_state(calc, None, tmp_path / "state.json")
+    s = restore(tmp_path / "state.json")
+    st_ = create_app(s).test_client().get("/api/state").json
+    assert st_["card"]["program"] == 4 and st_["card"]["labels"]["A"] == "roots of the normalised quartic"
+    assert st_["listing"][1]["comment"] == "Calculate coefficients of resolvent cubic"  # cards/program4.hp67
+
+
+def test_unreadable_state_is_kept_aside(tmp_path, capsys):
+    from hp67.interfaces.web.server import restore
+
+    state = tmp_path / "state.json"
+    state.write_text("{not json", encoding="utf-8")
+    s = restore(state)
+    assert s.calc.display() == " 0.00          "
+    assert not state.exists() and (tmp_path / "state.json.unreadable").read_text() == "{not json"
+    assert "could not restore" in capsys.readouterr().out
+
+
 def test_host_warning():
     assert host_warning("127.0.0.1") is None and host_warning("::1") is None
     assert host_warning("localhost") is None

@@ -64,7 +64,9 @@ def restore(state: Path) -> Session:
         _say(f"warning: could not restore {e}{where}; starting fresh")
         return Session()
     _say(f"(restored the state saved in {state})")
-    return Session(calc, number)
+    session = Session(calc, number)
+    session.attach_shipped_card()
+    return session
 
 
 def _interrupt(_sig, _frame) -> None:

@@ -47,6 +47,20 @@ class Session:
         self._stop = threading.Event()
         self._shown: str | None = None  # the PAUSE / -x- display while running
 
+    def attach_shipped_card(self) -> None:
+        """After a restore: if memory holds a shipped TM-78678 program, its card gives the
+        listing's comments and the card window's labels again."""
+        number = library.identify(list(self.calc.m.steps[1:]))
+        if number is None:
+            return
+        name = library.programs()[number].card_file
+        try:
+            self.card = library.load_shipped(name.removesuffix(".hp67"))
+        except hp.InputError:
+            return
+        self.card_name = name
+        self.program_number = number
+
     # --- running ------------------------------------------------------------------------
 
     @property
