@@ -35,6 +35,7 @@ if not (CHROMIUM and DRIVER):
 from selenium import webdriver  # noqa: E402
 from selenium.common.exceptions import WebDriverException  # noqa: E402
 from selenium.webdriver.chrome.service import Service  # noqa: E402
+from selenium.webdriver.common.action_chains import ActionChains  # noqa: E402
 from selenium.webdriver.common.by import By  # noqa: E402
 from selenium.webdriver.common.keys import Keys  # noqa: E402
 from selenium.webdriver.support.ui import Select, WebDriverWait  # noqa: E402
@@ -128,6 +129,15 @@ def test_click_two_enter_three_plus(page):
 
 def test_keyboard_two_enter_three_plus(page):
     page.find_element(By.TAG_NAME, "body").send_keys("2", Keys.ENTER, "3", "+")
+    settle(page)
+    assert display(page) == " 5.00          "
+
+
+def test_typing_after_clicking_a_key_or_control(page):
+    """Enter typed after a mouse click is ENTER, not the clicked button again."""
+    click(page, ["2"])
+    page.find_element(By.ID, "fast").click()
+    ActionChains(page).send_keys(Keys.ENTER, "3", "+").perform()  # to whatever has the focus
     settle(page)
     assert display(page) == " 5.00          "
 

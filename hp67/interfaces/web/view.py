@@ -44,7 +44,7 @@ def state_view(s: Session) -> dict:
         "regs": regs,
         "flags": [bool(f) for f in m.flags],
         "format": m.fmt, "digits": m.digits, "angle": m.angle,
-        "error": bool(m.error), "crd": bool(m.crd),
+        "error_showing": bool(m.error), "crd": bool(m.crd),
         "pc": m.pc, "returns": list(m.returns),
         "listing": listing(s, comments),
         "card": {

@@ -183,7 +183,7 @@
     for (const [k, v] of Object.entries(rows)) document.querySelector(`#stack td[data-reg="${k}"]`).textContent = v;
     drawRegs(st.regs);
     $("flags").textContent = "flags: " + st.flags.map((f, i) => `${i}:${f ? "set" : "clear"}`).join("  ")
-      + (st.error ? "   Error showing" : "") + (st.crd ? "   Crd (W/DATA waits for a card)" : "");
+      + (st.error_showing ? "   Error showing" : "") + (st.crd ? "   Crd (W/DATA waits for a card)" : "");
     $("pointer").textContent = `step pointer ${String(st.pc).padStart(3, "0")}`
       + (st.returns.length ? `   returns ${st.returns.map((r) => String(r).padStart(3, "0")).join(" ")}` : "");
     drawListing(st);
@@ -346,11 +346,19 @@
   for (const el of document.querySelectorAll("[data-key]")) {
     el.addEventListener("click", (ev) => { ev.preventDefault(); press([el.dataset.key]); });
   }
+  // A mouse click leaves the focus where it was, so Enter and space typed next go
+  // to the calculator (ENTER, R/S), not to the last button or checkbox clicked.
+  for (const el of document.querySelectorAll("button, input[type=checkbox]")) {
+    el.addEventListener("mousedown", (ev) => ev.preventDefault());
+  }
 
   document.addEventListener("keydown", (ev) => {
     const t = ev.target;
     if (ev.ctrlKey || ev.metaKey || ev.altKey) return;
-    if (t && (t.tagName === "INPUT" || t.tagName === "SELECT" || t.tagName === "TEXTAREA")) return;
+    const tag = t ? t.tagName : "";
+    const toggle = tag === "INPUT" && (t.type === "checkbox" || t.type === "radio");
+    if (tag === "SELECT" || tag === "TEXTAREA" || (tag === "INPUT" && !toggle)) return;  // typing into a control
+    if ((tag === "BUTTON" || toggle) && (ev.key === "Enter" || ev.key === " ")) return;  // activates it
     if (ev.key === "Escape") { ev.preventDefault(); stop(); return; }
     let ch = ev.key;
     if (ch === "Enter") ch = "\r";
