@@ -159,8 +159,7 @@ def test_key_during_pause_stops_after_the_pause(web, monkeypatch):
     monkeypatch.setitem(sessionmod.PAUSE_SECONDS, "PAUSE", 600.0)
     s, c = web
     # LBL A 7 PAUSE 8 R/S: stopped during the PAUSE, the 8 is never keyed
-    _key_program(c, ["f", "SST", "A", "7", "h", "1", "8", "R/S"])
-    press(c, ["A"])
+    press(c, ["PRGM", "f", "SST", "A", "7", "h", "1", "8", "R/S", "RUN", "A"])  # keyed and run at once
     for _ in range(10_000):
         view = c.get("/api/state").json
         if view["display"] != " " * 15:

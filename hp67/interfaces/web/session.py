@@ -116,14 +116,14 @@ class Session:
         m = calc.m
         m.on_show = self._on_show
         m.on_progress = self._on_progress
-        # A program holding a PAUSE or -x- is stopped right after the pause it shows;
-        # any other run is stopped within a few thousand steps (the loop's check).
-        pauses = any(s.codes in hp.PAUSE_CODES for s in m.steps)
-        m.on_step = self._on_step if pauses else None
         try:
             for k in keys:
                 if self._stop.is_set():
                     break
+                # A program holding a PAUSE or -x- is stopped right after the pause it shows;
+                # any other run within a few thousand steps (the run loop's check).
+                pauses = any(s.codes in hp.PAUSE_CODES for s in m.steps)
+                m.on_step = self._on_step if pauses else None
                 calc.last_stop = None
                 try:
                     calc.press(k)
