@@ -293,6 +293,16 @@ def test_own_origin_and_port_accepted():
     assert c.get("/api/state", headers={"Host": "localhost:6767"}).status_code == 200
 
 
+def test_wildcard_host_accepts_addresses_not_names():
+    c = create_app(Session(), host="0.0.0.0", port=6767).test_client()
+    assert c.get("/api/state", headers={"Host": "192.0.2.2:6767"}).status_code == 200
+    assert c.get("/api/state", headers={"Host": "[2001:db8::1]:6767"}).status_code == 200
+    assert c.get("/api/state", headers={"Host": "rebound.example:6767"}).status_code == 403
+    c = create_app(Session(), host="192.0.2.2", port=6767).test_client()
+    assert c.get("/api/state", headers={"Host": "192.0.2.2:6767"}).status_code == 200
+    assert c.get("/api/state", headers={"Host": "192.0.2.3:6767"}).status_code == 403
+
+
 def test_form_posts_are_refused(web):
     _, c = web
     r = c.post("/api/press", data="keys=9", content_type="text/plain")
@@ -400,7 +410,31 @@ def test_web_without_flask_says_to_install_the_extra(monkeypatch, capsys):
     assert "hp67 web needs the web extra: pip install '.[web]'" in capsys.readouterr().err
 
 
-def _serve(tmp_path, state, body: dict) -> tuple[dict, str]:
+def _own_address() -> str | None:
+    """This machine's address on its default route (no packet is sent), if it has one."""
+    import socket
+
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as sock:
+        try:
+            sock.connect(("192.0.2.255", 9))
+            ip = sock.getsockname()[0]
+        except OSError:
+            return None
+    return None if ip.startswith("127.") or ip == "0.0.0.0" else ip
+
+
+def _not_reachable_from_outside(url: str) -> None:
+    import socket
+
+    ip = _own_address()
+    if ip is None:
+        return  # no other interface to try
+    port = int(url.rstrip("/").rsplit(":", 1)[1])
+    with pytest.raises(OSError):
+        socket.create_connection((ip, port), timeout=5).close()
+
+
+def _serve(tmp_path, state, body: dict, also=None) -> tuple[dict, str]:
     """Start ``hp67 web``, post ``body`` to /api/press, stop it with Ctrl-C: (answer, stdout)."""
     import urllib.request
 
@@ -417,6 +451,8 @@ def _serve(tmp_path, state, body: dict) -> tuple[dict, str]:
                                      headers={"Content-Type": "application/json"})
         with urllib.request.urlopen(req, timeout=30) as r:
             answer = json.loads(r.read())
+        if also is not None:
+            also(url)
         p.send_signal(signal.SIGINT)
         out, err = p.communicate(timeout=30)
     finally:
@@ -429,7 +465,7 @@ def _serve(tmp_path, state, body: dict) -> tuple[dict, str]:
 def test_hp67_web_serves_on_loopback_saves_on_ctrl_c_and_restores(tmp_path):
     """The real command: URL on 127.0.0.1, keys over HTTP, Ctrl-C saves the state file."""
     state = tmp_path / "state.json"
-    answer, out = _serve(tmp_path, state, {"keys": ["2", "ENTER", "3", "+"]})
+    answer, out = _serve(tmp_path, state, {"keys": ["2", "ENTER", "3", "+"]}, also=_not_reachable_from_outside)
     assert answer["display"] == " 5.00          "
     assert f"state saved to {state}" in out
     saved = json.loads(state.read_text(encoding="utf-8"))

@@ -7,6 +7,7 @@ file is read but the shipped cards, by name.
 
 from __future__ import annotations
 
+import ipaddress
 import json
 import re
 from urllib.parse import urlsplit
@@ -37,6 +38,14 @@ def _split(netloc: str) -> tuple[str, int | None] | None:
     return parts.hostname.lower(), port
 
 
+def _is_address(name: str) -> bool:
+    try:
+        ipaddress.ip_address(name)
+    except ValueError:
+        return False
+    return True
+
+
 def create_app(session: Session | None = None, *, host: str = "127.0.0.1", port: int | None = None,
                press_wait: float = 0.5, max_upload: int = MAX_UPLOAD) -> Flask:
     """The app for ``session``.  ``port`` None accepts any port in Host (tests)."""
@@ -46,13 +55,16 @@ def create_app(session: Session | None = None, *, host: str = "127.0.0.1", port:
     s = session or Session()
     app.extensions["hp67_session"] = s
     names = set(LOOPBACK) | {host.lower().strip("[]")}
+    # Listening on every address, the server is reached by whichever address it has:
+    # any address literal is accepted then (DNS rebinding always carries a name).
+    wildcard = host.strip("[]") in ("0.0.0.0", "::")
 
     def ours(netloc: str) -> bool:
         hp_ = _split(netloc)
         if hp_ is None:
             return False
         name, p = hp_
-        return name in names and (port is None or p == port)
+        return (name in names or (wildcard and _is_address(name))) and (port is None or p == port)
 
     @app.before_request
     def guard():
