@@ -99,7 +99,8 @@ def cmd_web(args) -> int:
         raise hp.InputError(f"cannot listen on {host}:{args.port} ({e.strerror or e})") from None
     port = server.server_port
     server.app = create_app(session, host=host, port=port)
-    shown = f"[{host}]" if ":" in host else host
+    shown = {"0.0.0.0": "127.0.0.1", "::": "::1"}.get(host, host)  # every address: open it locally
+    shown = f"[{shown}]" if ":" in shown else shown
     url = f"http://{shown}:{port}/"
     _say(f"hp67 web: serving the HP-67 on {url}  (Ctrl-C stops it)")
     if not args.no_browser:
