@@ -62,6 +62,6 @@ def test_instruction_docs_are_generated_from_the_table():
 
     from hp67.interfaces import docgen
 
-    doc = Path(__file__).resolve().parent.parent / "docs" / "instructions.md"
+    doc = Path(__file__).resolve().parents[2] / "docs" / "instructions.md"
     assert doc.read_text(encoding="utf-8") == docgen.markdown(), \
         "run: python -m hp67.interfaces.docgen > docs/instructions.md"

@@ -10,7 +10,7 @@ from hp67.cards import card
 from hp67.cards.paths import cards_dir
 from hp67.studies import checkcases
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 PROGRAMS = sorted((ROOT / "programs").glob("program[0-9]*.toml"))
 
 

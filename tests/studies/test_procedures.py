@@ -15,7 +15,7 @@ from hp67.core.errors import InputError
 from hp67.interfaces import cli
 from hp67.studies import flight, procedures, reference
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def _paper_outputs(n):

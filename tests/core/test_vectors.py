@@ -7,7 +7,7 @@ import pytest
 
 from hp67.core import vectors
 
-VECTORS = Path(__file__).resolve().parent / "vectors"
+VECTORS = Path(__file__).resolve().parents[1] / "vectors"
 
 # Any vector known to differ from the firmware would be listed here as a strict
 # xfail naming the function responsible, so a fix shows at once.  Since hp67

@@ -28,7 +28,7 @@ from hp67.core.keyboard import KEY_CODES
 from hp67.core.ops import TABLE
 from hp67.interfaces.repl import Repl, calc_from_state, parse_items, state_dict
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 CARD4 = ROOT / "cards" / "program4.hp67"
 # TM-78678 appendix G, program 4 check case (programs/program4.toml)
 P4_INPUTS = {"R0": "1.4007102", "R1": "1.1058038", "R2": "-0.0158317", "R3": "-0.0227494"}

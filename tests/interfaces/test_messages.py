@@ -29,7 +29,7 @@ from hp67.core.state import N_STEPS
 from hp67.core.vm import INTERRUPTED, LIMIT, Machine
 from hp67.interfaces import cli
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 HEAD = "format: hp67-card 1\n\n"
 LOOP = HEAD + "001  LBL A  31 25 11\n002  GTO A  22 11\n"
 

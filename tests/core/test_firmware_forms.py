@@ -1,6 +1,6 @@
 """Properties of the firmware's internal arithmetic and function forms.
 
-The digits themselves are pinned by the public vectors (tests/test_vectors.py,
+The digits themselves are pinned by the public vectors (tests/core/test_vectors.py,
 all 3007 pass).  Here: the 13-digit primitives stay within their truncation
 bounds, the fast addition equals the digit-level one, and the exact folding of
 angles gives the symmetries the firmware has by construction.

@@ -25,7 +25,7 @@ from hp67.cards.runner import load_into
 from hp67.core.keyboard import Calculator
 from hp67.core.vm import Machine
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 OLD = "format: hp67-card 1\ntitle: the old card\n\n001  LBL A  31 25 11\n002  RTN  35 22\n"
 NEW_TEXT = "new text, long enough to be cut in the middle\n" * 200
 

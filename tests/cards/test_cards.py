@@ -13,7 +13,7 @@ from hp67.cards.runner import load_data, load_into
 from hp67.core.errors import CardError
 from hp67.interfaces import cli
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 CARDS = sorted((ROOT / "cards").glob("*.hp67"))
 
 

@@ -10,7 +10,7 @@ What is checked (see docs/robustness.md):
 * random physical key sequences (PRGM/RUN included) behave the same way.
 
 The normal run uses a small, bounded number of examples.  The long profile,
-``HP67_FUZZ=long python -m pytest tests/test_fuzz.py``, runs 25 000 examples
+``HP67_FUZZ=long python -m pytest tests/core/test_fuzz.py``, runs 25 000 examples
 in each of the four fuzz tests (100 000 in all).  ``HP67_FUZZ_EXAMPLES=n``
 overrides the per-test count of either profile.
 """
@@ -48,7 +48,7 @@ FUZZ = settings.get_profile(_PROFILE)
 if os.environ.get("HP67_FUZZ_EXAMPLES"):
     FUZZ = settings(FUZZ, max_examples=int(os.environ["HP67_FUZZ_EXAMPLES"]))
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 CARD_FILES = sorted((ROOT / "cards").glob("*.hp67"))
 CARD_TEXTS = [p.read_text(encoding="utf-8") for p in CARD_FILES]
 CARDS = [cardmod.parse(t, p.name) for t, p in zip(CARD_TEXTS, CARD_FILES, strict=True)]

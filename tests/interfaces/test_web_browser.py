@@ -44,7 +44,7 @@ from werkzeug.serving import make_server  # noqa: E402
 from hp67.interfaces.web.app import create_app  # noqa: E402
 from hp67.interfaces.web.session import Session  # noqa: E402
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 P4 = tomllib.loads((ROOT / "programs" / "program4.toml").read_text(encoding="utf-8"))
 P4_CASE = P4["check"][0]
 WAIT = 60  # seconds a step may take before the test gives up (not a timing assertion)

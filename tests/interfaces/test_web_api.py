@@ -29,8 +29,8 @@ from hp67.interfaces.web.app import MAX_UPLOAD, create_app  # noqa: E402
 from hp67.interfaces.web.server import host_warning  # noqa: E402
 from hp67.interfaces.web.session import MAX_KEYS, Session  # noqa: E402
 
-ROOT = Path(__file__).resolve().parent.parent
-VECTORS = Path(__file__).resolve().parent / "vectors"
+ROOT = Path(__file__).resolve().parents[2]
+VECTORS = Path(__file__).resolve().parents[1] / "vectors"
 P4 = tomllib.loads((ROOT / "programs" / "program4.toml").read_text(encoding="utf-8"))
 P4_CASE = P4["check"][0]
 JSON_RESPONSE_CODES = {200, 400, 403, 404, 405, 409, 413, 415}
