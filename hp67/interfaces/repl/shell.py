@@ -40,7 +40,7 @@ from ...core.vm import CARD, ERROR, INTERRUPTED, LIMIT
 from .help import instruction_help, key_help
 from .parse import CASELESS_TOKENS, FOLLOW, KEYMODE_HELP, KEYSTROKES, MULTI_FIRST, Item, parse_items
 from .screen import display_line, panel_lines, pending_text, status_text, step_text
-from .statefile import DEFAULT_STATE, calc_from_state, state_dict
+from .statefile import DEFAULT_STATE, calc_from_state, set_aside, state_dict
 
 COMMANDS = ("help", "list", "panel", "keys", "trace", "read", "write", "wdata", "merge", "load",
             "check", "save", "restore", "set", "show", "tape", "history", "reset", "quit", "exit")
@@ -792,13 +792,7 @@ def cmd_repl(args) -> int:
             r.out(f"(restored the state saved in {state})")
         except InputError as e:
             # keep what the user had: the unreadable file is moved aside, not overwritten
-            kept = state.with_name(state.name + ".unreadable")
-            try:
-                os.replace(state, kept)
-                where = f"; it is kept as {kept}"
-            except OSError:
-                where = ""
-            r.out(f"warning: could not restore {e}{where}; starting fresh")
+            r.out(f"warning: could not restore {e}{set_aside(state)}; starting fresh")
     try:
         r.cmdloop()
     finally:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import re
 from decimal import Decimal, InvalidOperation
 from pathlib import Path
@@ -154,3 +155,17 @@ def _valid_pending(p) -> bool:
     if len(p) == 2 and p[0] == "GTO.":
         return isinstance(p[1], str) and len(p[1]) < 3 and (p[1] == "" or p[1].isdigit())
     return False
+
+
+def set_aside(state: Path) -> str:
+    """Move an unreadable state file aside (never overwrite what the user had).
+
+    Returns the clause for the warning: ``"; it is kept as PATH"``, or ``""``
+    when the file could not be moved.
+    """
+    kept = state.with_name(state.name + ".unreadable")
+    try:
+        os.replace(state, kept)
+    except OSError:
+        return ""
+    return f"; it is kept as {kept}"

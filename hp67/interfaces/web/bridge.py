@@ -22,13 +22,14 @@ from ...core.vm import CARD, ERROR, INTERRUPTED, LIMIT
 from ...studies.checkcases import load_program_data, program_files, run_case
 from ..repl import DEFAULT_STATE, KEYSTROKES, Repl
 from ..repl.screen import pending_text, step_text
+from ..repl.statefile import set_aside
 
 __all__ = [
     "CARD", "DEFAULT_STATE", "ERROR", "INTERRUPTED", "KEYSTROKES", "KEY_CODES", "LIMIT", "N_STEPS",
     "REG_INDEX", "REG_NAMES", "SWITCH", "TOKENS", "Calculator", "Card", "CardError", "DataCard",
     "InputError", "cards_dir", "describe_status", "format_card", "format_data", "from_machine",
     "load_card_file", "load_data", "load_into", "load_program_data", "parse_card", "pending_text",
-    "program_files", "restore_state", "run_case", "save_state", "step_text", "to_vector",
+    "program_files", "restore_state", "run_case", "save_state", "set_aside", "step_text", "to_vector",
 ]
 
 #: The codes of PAUSE and -x- (a program holding one is stopped at the next step).

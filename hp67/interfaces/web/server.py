@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import ipaddress
-import os
 import signal
 import sys
 import threading
@@ -55,13 +54,7 @@ def restore(state: Path) -> Session:
     try:
         calc, number = hp.restore_state(state)
     except hp.InputError as e:
-        kept = state.with_name(state.name + ".unreadable")
-        try:
-            os.replace(state, kept)
-            where = f"; it is kept as {kept}"
-        except OSError:
-            where = ""
-        _say(f"warning: could not restore {e}{where}; starting fresh")
+        _say(f"warning: could not restore {e}{hp.set_aside(state)}; starting fresh")
         return Session()
     _say(f"(restored the state saved in {state})")
     session = Session(calc, number)
