@@ -44,10 +44,13 @@ def _log_digits(w: int, first: int) -> int:
     last = min(first + 6, 11)
     counts = []
     for k in range(first, last + 1):
+        s = 10**k
         n = 0
-        while w + w // 10**k >= TOP:  # the factor still fits: take it out
-            w = w + w // 10**k - TOP
+        t = w + w // s
+        while t >= TOP:  # the factor still fits: take it out
+            w = t - TOP
             n += 1
+            t = w + w // s
         counts.append(n)
         w *= 10
     acc = w
@@ -100,17 +103,15 @@ def exp_wide(sign: int, m: int, e: int) -> tuple[int, int]:
         if r:
             decades, r = decades - 1, LN10 - r
     counts = []
-    for step in LN_STEP[:7]:
-        n = 0
-        while r >= step:
-            r -= step
-            n += 1
+    for step in LN_STEP[:7]:  # how many times each ln(1 + 10⁻ᵏ) goes into r
+        n, r = divmod(r, step)
         counts.append(n)
         r *= 10
     p = r // 10  # the product so far, less one
     for k in range(6, -1, -1):
+        s = 10**k
         for _ in range(counts[k]):
-            p = p + p // 10**k + TOP
+            p = p + p // s + TOP
         if k:
             p //= 10
     return p + TOP, decades

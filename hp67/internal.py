@@ -21,6 +21,7 @@ thousands of random operands — docs/number-model.md):
 from __future__ import annotations
 
 from decimal import Decimal
+from math import isqrt
 
 TOP = 10**12  # the first mantissa digit
 WORD = 10**14  # a register holds 14 digits
@@ -28,21 +29,19 @@ WORD = 10**14  # a register holds 14 digits
 
 def wide(x: Decimal) -> tuple[int, int, int]:
     """(sign, m, e) of a nonzero 10-digit value, m with three zero guard digits."""
-    sign, digits, exp = x.as_tuple()
-    m = int("".join(map(str, digits)))
-    n = len(str(m))
-    return sign, m * 10 ** (13 - n), exp + n - 1
+    e = x.adjusted()
+    m = int(x.scaleb(12 - e))  # exact: a register holds at most 10 digits
+    return (1, -m, e) if m < 0 else (0, m, e)
 
 
 def normal(m: int, e: int) -> tuple[int, int]:
     """Bring a carry above the mantissa down (cutting a digit) or lift leading zeros."""
     if m >= 10 * TOP:
-        m //= 10
-        e += 1
-    while m and m < TOP:
-        m *= 10
-        e -= 1
-    return m, e
+        return m // 10, e + 1
+    if m >= TOP or not m:
+        return m, e
+    n = 13 - len(str(m))
+    return m * 10**n, e - n
 
 
 def fixed12(m: int, e: int) -> int:
@@ -58,49 +57,42 @@ def result(sign: int, m: int, e: int) -> Decimal:
     m += m % 1000
     if m >= 10 * TOP:
         m, e = TOP, e + 1
-    return Decimal((sign, tuple(map(int, str(m // 1000))), e - 9))
+    v = Decimal(m // 1000).scaleb(e - 9)
+    return -v if sign else v
 
 
 def divide(a: int, b: int) -> tuple[int, int]:
-    """a / b for mantissas a, b: (quotient mantissa, exponent change 0 or -1)."""
-    q, r = 0, a
-    for place in range(12, -1, -1):
-        digit = 0
-        while r >= b:
-            r -= b
-            digit += 1
-        q += digit * 10**place
-        if place == 3:  # the firmware adds one unit to the remainder here
-            r += 1000
-            while r >= b:
-                r -= 1000
-        r = (r * 10) % WORD
-    return normal(q, 0)
+    """a / b for mantissas a, b (b < 10¹³): (quotient mantissa, exponent change 0 or -1).
+
+    The firmware's long division: 13 quotient digits, each a count of
+    subtractions; after the tenth the remainder is nudged up one unit of the
+    tenth place unless that makes it reach the divisor.  Ten digits of counting
+    are one integer division, the last three another.
+    """
+    q, r = divmod(a * 10**9, b)
+    if r + 1000 < b:
+        r += 1000
+    return normal(q * 1000 + r * 1000 // b, 0)
 
 
 def multiply(b: int, c: int, first: int = 0) -> int:
-    """b times c's digits first..12, the sum cut one digit after each (b·c / 10¹²)."""
-    acc = 0
-    for place in range(first, 13):
-        acc += (c // 10**place) % 10 * b
-        if place < 12:
-            acc //= 10
-    return acc
+    """b times c's digits first..12, the sum cut one digit after each (b·c / 10¹²).
+
+    Cutting a digit after every partial sum cuts the same digits as cutting
+    the whole sum once (⌊(⌊u/10⌋ + v)/10⌋ = ⌊(u + 10v)/100⌋ for whole v).
+    """
+    p = 10**first
+    return c % (10 * TOP) // p * p * b // TOP
 
 
 def sqrt(m: int, e: int) -> tuple[int, int]:
-    """Square root of m·10^(e-12): (root mantissa, exponent)."""
-    rem = 5 * m if e % 2 else 5 * m // 10
-    trial = 5 * 10**11  # the root so far with a 5 after it
-    for place in range(12, 0, -1):
-        while rem >= trial:
-            rem -= trial
-            trial += 10**place
-        rem = (rem * 10) % WORD
-        trial -= 5 * 10 ** (place - 1)
-        if place >= 2:
-            trial += 5 * 10 ** (place - 2)
-    return trial - trial % 10, e // 2
+    """Square root of m·10^(e-12): (root mantissa, exponent).
+
+    The firmware's digit-by-digit root of 5·m ("subtract 5, 15, 25, …") gives
+    12 digits of the root, cut, and a zero: one integer square root.
+    """
+    n = m * 10**11 if e % 2 else m // 2 * 2 * 10**10
+    return isqrt(n) * 10, e // 2
 
 
 def add_one(m: int, e: int) -> tuple[int, int]:

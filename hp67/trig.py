@@ -45,10 +45,16 @@ class Folded:
         self.m, self.e, self.half, self.quarter, self.refl = m, e, half, quarter, refl
 
 
+#: An eighth of a turn in DEG and GRD as a 13-digit mantissa (exponent 1).
+_EIGHTH13 = {"DEG": 4500000000000, "GRD": 5000000000000}
+
+
 def fold(x: Decimal, mode: str) -> Folded:
     """Reduce |x| to 0 <= r' <= an eighth turn; r' in radians as a 13-digit (m, e)."""
-    _, digits, exp = x.as_tuple()
-    mant = int("".join(map(str, digits)))
+    if not x:
+        return Folded(0, 0, False, False, False)
+    _, mant, exp = W.wide(x)
+    exp -= 12  # |x| = mant·10^exp
     h_digits, h_exp = EIGHTH[mode]
     unit = min(exp, h_exp)  # work in integers of 10**unit
     h = h_digits * 10 ** (h_exp - unit)
@@ -69,9 +75,17 @@ def fold(x: Decimal, mode: str) -> Folded:
     e = n - 1 + unit
     m = r * 10 ** (13 - n) if n <= 13 else r // 10 ** (n - 13)
     if mode != "RAD":
-        q, shift = W.divide(m, h_digits * 10 ** (13 - len(str(h_digits))))
-        m, e = W.normal(W.multiply(PI4, q), e - (len(str(h_digits)) - 1) + shift - 1)
+        q, shift = W.divide(m, _EIGHTH13[mode])
+        m, e = W.normal(W.multiply(PI4, q), e + shift - 2)
     return Folded(m, e, half, quarter, refl)
+
+
+def _first_used(counts: list[int], first: int) -> int:
+    """The stage the rebuilding stops at: the first with a nonzero count (else 6)."""
+    for k, n in enumerate(counts, first):
+        if n:
+            return k
+    return 6
 
 
 def _rotations(m: int, e: int) -> tuple[int, int, int] | None:
@@ -80,22 +94,20 @@ def _rotations(m: int, e: int) -> tuple[int, int, int] | None:
     if first > 6:
         return None
     rem = m * 10 ** (e + 1 + first)
-    counts = {}
-    for k in range(first, 7):
-        n = 0
-        while rem >= ATAN[k]:
-            rem -= ATAN[k]
-            n += 1
-        counts[k] = n
+    counts = []
+    for k in range(first, 7):  # how many times each atan(10⁻ᵏ) goes into the angle
+        n, rem = divmod(rem, ATAN[k])
+        counts.append(n)
         rem = rem * 10 % W.WORD
-    x, y, k = TOP, rem // 100, 6
-    while True:
-        for _ in range(counts[k]):
-            x, y = x - y // 10 ** (2 * k), y + x
-        if not any(counts[j] for j in range(first, k)):
-            return x - 1, y, k
-        k -= 1
-        y //= 10
+    stop = _first_used(counts, first)
+    x, y = TOP, rem // 100
+    for k in range(6, stop - 1, -1):  # the rotations, each cutting its shifted term
+        s = 10 ** (2 * k)
+        for _ in range(counts[k - first]):
+            x, y = x - y // s, y + x
+        if k > stop:
+            y //= 10
+    return x - 1, y, stop
 
 
 def ratio(m: int, e: int, cot: bool) -> tuple[int, int]:
@@ -221,24 +233,23 @@ def _atan_below_one(m: int, e: int) -> tuple[int, int]:
     if first > 6:
         return m, e
     x, y = TOP, m
-    counts = {}
+    counts = []
     for k in range(first, 7):
+        s = 10 ** (2 * k)
         n = 0
         while y >= x:
-            x, y = x + y // 10 ** (2 * k), y - x
+            x, y = x + y // s, y - x
             n += 1
-        counts[k] = n
+        counts.append(n)
         y *= 10
     acc = 0
     if y:
         q, shift = W.divide(y, x)
         acc = q * 10**shift if shift >= 0 else q // 10**-shift
-    k = 6
-    while True:
-        acc = (acc + counts[k] * ATAN[k]) // 10
-        if not any(counts[j] for j in range(first, k)):
-            return W.normal(acc, -k)
-        k -= 1
+    stop = _first_used(counts, first)
+    for k in range(6, stop - 1, -1):
+        acc = (acc + counts[k - first] * ATAN[k]) // 10
+    return W.normal(acc, -stop)
 
 
 def _atan_positive(m: int, e: int, complement: bool) -> tuple[int, int]:
