@@ -158,8 +158,32 @@ def firmware_sub(y: Decimal, x: Decimal) -> Decimal:
     return _sub(*_cut_smaller(y, x))
 
 
-add = _rounded(firmware_add, "y + x, the firmware's way: the smaller operand cut to 3 guard digits, then rounded.")
-sub = _rounded(firmware_sub, "y - x, the firmware's way (see add).")
+def _firmware(op, doc: str):
+    """+ or -: :func:`_cut_smaller`, one rounding and the range check of
+    :func:`_rounded`, written out in one function (the commonest operation of a
+    running program)."""
+
+    def f(y: Decimal, x: Decimal) -> Decimal:
+        if x and y:
+            ay = y.adjusted()
+            ax = x.adjusted()
+            if ay - ax > 3:
+                x = _quantize(x, _GUARD_UNIT[ay])
+            elif ax - ay > 3:
+                y = _quantize(y, _GUARD_UNIT[ax])
+        v = op(y, x)
+        if not v:
+            return ZERO
+        if -99 <= v.adjusted() <= 99:
+            return v
+        return clamp(v)
+
+    f.__doc__ = doc
+    return f
+
+
+add = _firmware(_add, "y + x, the firmware's way: the smaller operand cut to 3 guard digits, then rounded.")
+sub = _firmware(_sub, "y - x, the firmware's way (see add).")
 mul = _rounded(_mul, "y * x, rounded once.")
 
 

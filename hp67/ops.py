@@ -396,7 +396,7 @@ def op_dsz(m: Machine, r: int | None) -> int | None:
     k = I_REG if r is None else indirect(m)
     v = N.sub(m.regs[k], ONE)
     m.regs[k] = v
-    return SKIP if abs(v) < ONE else None
+    return SKIP if not v or v.adjusted() < 0 else None
 
 
 def op_isz(m: Machine, r: int | None) -> int | None:
@@ -404,7 +404,7 @@ def op_isz(m: Machine, r: int | None) -> int | None:
     k = I_REG if r is None else indirect(m)
     v = N.add(m.regs[k], ONE)
     m.regs[k] = v
-    return SKIP if abs(v) < ONE else None
+    return SKIP if not v or v.adjusted() < 0 else None
 
 
 # --- statistics -------------------------------------------------------------

@@ -75,6 +75,8 @@ class Machine(State):
         where = idx.get(label)
         if not where:
             raise CalcError("label not found")
+        if len(where) == 1:
+            return where[0]
         k = bisect_left(where, self.pc)
         return where[k] if k < len(where) else where[0]
 
