@@ -106,7 +106,7 @@ def cmd_procedure(args: argparse.Namespace) -> int:
     else:
         f = flight.default_longitudinal() if kind == "longitudinal" else flight.default_lateral()
     if args.sweep:
-        rows = procedures.sweep(kind, f, args.sweep, progress=_progress)
+        rows = procedures.sweep(kind, f, args.sweep, progress=_progress, jobs=args.jobs)
         if args.csv:
             _write_table(rows, args.csv, "csv")
         if args.json:
@@ -136,12 +136,16 @@ def cmd_tn2129(args: argparse.Namespace) -> int:
     return cmd(args)
 
 
+_JOBS_HELP = "processes for the points (default: the cores; 1 = serial)"
+
+
 def register(sub: argparse._SubParsersAction) -> None:
     t = sub.add_parser("tn2129", help="NACA TN 2129 lateral motions: the quartic on hp67, numpy beside it")
     t.add_argument("--case", default="both", choices=["140", "200", "both"],
                    help="table I airplane speed in mph (default both)")
     t.add_argument("--plot", metavar="DIR", help="write figures 3-8 as PNG files (needs matplotlib)")
     t.add_argument("--json", action="store_true", help="print the report as JSON")
+    t.add_argument("--jobs", type=int, metavar="N", help=_JOBS_HELP)
     t.set_defaults(func=cmd_tn2129)
 
     for kind, chain in (("longitudinal", "1 -> 4 -> 5"), ("lateral", "2 -> 3 A (-> 3 B) -> 4 -> 5")):
@@ -152,6 +156,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                         help="sweep an input (repeatable for a grid)")
         pr.add_argument("--csv", metavar="FILE", help="write the sweep table as CSV ('-' = stdout)")
         pr.add_argument("--json", metavar="FILE", help="write the results as JSON ('-' = stdout)")
+        pr.add_argument("--jobs", type=int, metavar="N", help=_JOBS_HELP)
         pr.set_defaults(func=cmd_procedure)
 
     b = sub.add_parser("bench", help="speed of the VM on standard workloads")

@@ -22,6 +22,7 @@ from . import flight as flightmod
 from . import reference
 from .errors import InputError
 from .keyboard import Calculator
+from .parallel import run_points
 from .paths import cards_dir
 from .runner import load_into, parse_assignment, store
 
@@ -264,8 +265,24 @@ def parse_sweep(spec: str) -> tuple[str, list[float]]:
     return name, [round(start + i * step, 12) for i in range(n)]
 
 
-def sweep(kind: str, base: dict, specs: list[str], progress=None) -> list[dict]:
-    """Run the procedure on every point of the grid of the sweep specs."""
+def _sweep_point(job: tuple[str, dict, dict]) -> dict:
+    """One row of a sweep: the point's inputs, then its summary or its error."""
+    kind, f, row = job
+    run = longitudinal if kind == "longitudinal" else lateral
+    try:
+        row.update(summary(run(f)))
+        row["error"] = ""
+    except ProcedureError as e:
+        row["error"] = str(e)
+    return row
+
+
+def sweep(kind: str, base: dict, specs: list[str], progress=None, jobs: int | None = 1) -> list[dict]:
+    """Run the procedure on every point of the grid of the sweep specs.
+
+    ``jobs`` processes share the points (None: the cores); the rows come back
+    in grid order, the same as a serial run.
+    """
     import itertools
 
     axes = [parse_sweep(s) for s in specs]
@@ -274,23 +291,14 @@ def sweep(kind: str, base: dict, specs: list[str], progress=None) -> list[dict]:
         if name not in fields:
             raise InputError(f"bad --sweep: unknown field {name!r} for a {kind} flight")
     grid = list(itertools.product(*[vals for _, vals in axes]))
-    rows = []
-    run = longitudinal if kind == "longitudinal" else lateral
-    for k, point in enumerate(grid):
+    points = []
+    for point in grid:
         f = dict(base)
         for (name, _), v in zip(axes, point, strict=True):
             f[name] = v
         f = flightmod.validate_flight(f)
-        row = {name: v for (name, _), v in zip(axes, point, strict=True)}
-        try:
-            row.update(summary(run(f)))
-            row["error"] = ""
-        except ProcedureError as e:
-            row["error"] = str(e)
-        rows.append(row)
-        if progress is not None:
-            progress(k + 1, len(grid))
-    return rows
+        points.append((kind, f, {name: v for (name, _), v in zip(axes, point, strict=True)}))
+    return run_points(_sweep_point, points, jobs, progress)
 
 
 def bench_sweep(points: int) -> int:

@@ -38,6 +38,7 @@ from . import card as cardmod
 from . import tn2129 as tn
 from .errors import InputError
 from .keyboard import Calculator
+from .parallel import run_points
 from .paths import cards_dir
 from .runner import load_into, parse_assignment, store
 from .state import REG_INDEX
@@ -347,7 +348,7 @@ def cmd(args: argparse.Namespace) -> int:
             raise InputError(f"cannot write the figures ({e.strerror or e})",
                              file=str(e.filename or args.plot)) from None
     try:
-        reports = [run_case(c) for c in cases]
+        reports = run_points(run_case, cases, getattr(args, "jobs", 1))
     except KeyError as e:
         raise InputError(str(e.args[0]) if e.args else "unknown case") from None
     except (OSError, ValueError) as e:  # programs/tn2129.toml missing or unreadable
