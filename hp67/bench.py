@@ -1,4 +1,9 @@
-"""``hp67 bench``: standard workloads, wall time (median of runs), steps per second."""
+"""``hp67 bench``: standard workloads, wall time (median of runs), steps per second.
+
+Beside each rate a normalised figure: steps/s divided by the speed of a fixed
+pure-Python reference loop measured in the same run, so runs on machines of
+different speed, or on a busy machine, can be compared.
+"""
 
 from __future__ import annotations
 
@@ -11,6 +16,7 @@ from collections.abc import Callable
 from . import number as N
 from .card import parse
 from .keyboard import Calculator
+from .parallel import cores
 from .runner import load_into
 
 LOOP = """format: hp67-card 1
@@ -22,6 +28,28 @@ title: tight loop
 005  GTO A
 006  RTN
 """
+
+#: Issue 16's function loop: the argument changes every pass (1/I, I counting down).
+FUNCTIONS = """format: hp67-card 1
+title: function loop
+001  LBL A
+002  RC I
+003  1/x
+004  SIN
+005  COS
+006  √x
+007  LN
+008  eˣ
+009  STO+ 2
+010  DSZ
+011  GTO A
+012  RTN
+"""
+
+#: The HP-67 microcode (a C simulation of the ACT processor running the
+#: firmware) on the two loops, steps/s on a quiet machine (issue 16).
+MICROCODE_TIGHT = 114_000
+MICROCODE_FUNCTIONS = 32_000
 
 MIXED = """format: hp67-card 1
 title: mixed instructions
@@ -75,10 +103,18 @@ def _appendix_g() -> int:
     return sum(r.calc.m.steps_run for r in results if r.calc is not None)
 
 
-def _sweep() -> int:
+def _sweep(jobs: int = 1) -> int:
     from .procedures import bench_sweep
 
-    return bench_sweep(1000)
+    return bench_sweep(1000, jobs)
+
+
+def reference_loop(n: int = 1_000_000) -> int:
+    """The fixed pure-Python yardstick: ``n`` passes of a small integer loop."""
+    s = 0
+    for i in range(n):
+        s += i * 7 % 13
+    return n
 
 
 def measure(fn: Callable[[], int], repeat: int) -> tuple[int, float]:
@@ -91,31 +127,54 @@ def measure(fn: Callable[[], int], repeat: int) -> tuple[int, float]:
     return steps, statistics.median(times)
 
 
+def _rate_target(minimum: float, rate: float) -> str:
+    return f"target >= {minimum:,.0f}/s: {'met' if rate >= minimum else 'NOT met'}"
+
+
+def _time_target(limit: float, t: float) -> str:
+    return f"target <= {limit * 1000:,.0f} ms: {'met' if t <= limit else 'NOT met'}"
+
+
 def run(quick: bool = False, out=sys.stdout) -> list[tuple[str, int, float]]:
     rep = 1 if quick else 5
     rows: list[tuple[str, int, float]] = []
+    n_ref, t_ref = measure(reference_loop, 3 if quick else 7)
+    ref = n_ref / t_ref
 
-    def show(name: str, steps: int, t: float, target: str = "") -> None:
+    def show(name: str, steps: int, t: float, target: str = "") -> float:
         rate = steps / t if t else float("inf")
-        out.write(f"{name:<34s} {steps:>12,d} {t * 1000:>11.1f} ms {rate:>14,.0f} /s  {target}\n")
+        out.write(f"{name:<34s} {steps:>10,d} {t * 1000:>10.1f} ms {rate:>12,.0f} /s {rate / ref:>8.4f}  {target}\n")
         out.flush()
         rows.append((name, steps, t))
+        return rate
 
     out.write(f"hp67 bench  (Python {platform.python_version()}, {platform.machine()}, "
               f"{platform.processor() or platform.system()}; median of {rep})\n")
-    out.write(f"{'workload':<34s} {'steps':>12s} {'wall':>14s} {'steps/s':>16s}\n")
+    out.write(f"reference loop: {ref:,.0f} passes/s; 'norm.' = steps/s divided by that\n")
+    out.write(f"{'workload':<34s} {'steps':>10s} {'wall':>13s} {'steps/s':>15s} {'norm.':>8s}\n")
     n = 200_000 if not quick else 20_000
     s, t = measure(_program_run(LOOP, n), rep)
-    show("tight loop (LBL 1 + DSZ GTO)", s, t, "target >= 1,000,000/s")
+    rate = s / t
+    show("tight loop (LBL A 1 + DSZ GTO A)", s, t, _rate_target(10 * MICROCODE_TIGHT, rate) + " (10x microcode)")
+    s, t = measure(_program_run(FUNCTIONS, 2000 if not quick else 500), rep)
+    rate = s / t
+    show("function loop (1/x SIN COS √x LN eˣ)", s, t,
+         _rate_target(3 * MICROCODE_FUNCTIONS, rate) + " (3x microcode)")
     s, t = measure(_program_run(MIXED, n // 4, _mixed_setup), rep)
     show("mixed (SIN LN STO+ (i) x≷I)", s, t)
     s, t = measure(_appendix_g, rep)
-    show("appendix G replay (all cases)", s, t, "target <= 100 ms")
+    show("appendix G replay (all cases)", s, t, _time_target(0.05, t))
     try:
         s, t = measure(_sweep, 1 if quick else 3)
-        show("1,000-point longitudinal sweep", s, t, "target <= 2 s")
+        show("1,000-point longitudinal sweep", s, t, _time_target(1.0, t) + " (one process)")
+        jobs = cores()
+        if jobs > 1:
+            s, t = measure(lambda: _sweep(jobs), 1 if quick else 3)
+            show(f"  the same, --jobs {jobs}", s, t)
     except ImportError:
         out.write("1,000-point longitudinal sweep     (procedures not available)\n")
+    out.write(f"(microcode: {MICROCODE_TIGHT:,} and {MICROCODE_FUNCTIONS:,} steps/s on the two loops, "
+              "quiet machine; targets are for an idle machine)\n")
     out.write("\ncost growth of the tight loop (steps -> time, time per step)\n")
     sizes = (10**5, 10**6) if quick else (10**5, 10**6, 10**7)
     for total in sizes:

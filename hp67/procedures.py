@@ -301,13 +301,12 @@ def sweep(kind: str, base: dict, specs: list[str], progress=None, jobs: int | No
     return run_points(_sweep_point, points, jobs, progress)
 
 
-def bench_sweep(points: int) -> int:
+def _bench_point(f: dict) -> int:
+    return sum(s.steps for s in longitudinal(f).stages)
+
+
+def bench_sweep(points: int, jobs: int = 1) -> int:
     """The benchmark's sweep: ``points`` longitudinal runs; returns steps executed."""
     base = flightmod.default_longitudinal()
-    total = 0
-    for i in range(points):
-        f = dict(base)
-        f["sigma_u"] = 3.0 * i / max(1, points - 1)
-        res = longitudinal(f)
-        total += sum(s.steps for s in res.stages)
-    return total
+    flights = [dict(base, sigma_u=3.0 * i / max(1, points - 1)) for i in range(points)]
+    return sum(run_points(_bench_point, flights, jobs))
