@@ -21,6 +21,7 @@ from oldpath import trig as OT
 
 from hp67 import explog, hms, trig
 from hp67 import internal as W
+from hp67 import number as N
 
 MANT13 = st.integers(min_value=10**12, max_value=10**13 - 1)
 #: 13-digit mantissas with runs of zeros and nines, where cutting and carries bite.
@@ -197,3 +198,27 @@ def test_the_strategies_reach_every_path():
         same(trig.tangent(x, mode), OT.tangent(x, mode))
     for x in ("1", "1.000000001", "0.9999999999", "9.999999999", "0.1", "1E-99", "9.999999999E99"):
         same(explog.ln(Decimal(x)), OE.ln(Decimal(x)))
+
+
+# --- + and - of the number model, and the DSZ/ISZ test -----------------------
+
+
+def _old_rounded(op, y, x):
+    """number.add / number.sub as they were: firmware_add or _sub, then the range check."""
+    v = op(y, x)
+    if not v:
+        return N.ZERO
+    return v if -99 <= v.adjusted() <= 99 else N.clamp(v)
+
+
+@MANY
+@given(FINITE, FINITE)
+def test_number_add_and_sub(y, x):
+    same(N.add(y, x), _old_rounded(N.firmware_add, y, x))
+    same(N.sub(y, x), _old_rounded(N.firmware_sub, y, x))
+
+
+@MANY
+@given(st.one_of(FINITE, st.just(Decimal(0))))
+def test_the_dsz_test_is_magnitude_below_one(v):
+    assert (not v or v.adjusted() < 0) == (abs(v) < 1)
