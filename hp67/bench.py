@@ -50,6 +50,10 @@ title: function loop
 #: firmware) on the two loops, steps/s on a quiet machine (issue 16).
 MICROCODE_TIGHT = 114_000
 MICROCODE_FUNCTIONS = 32_000
+#: The reference loop's speed (passes/s) on that quiet machine, the project's
+#: CI class (docs/performance.md): a run judges its targets at the speed it
+#: would have there, its rate times QUIET_REFERENCE / its own reference speed.
+QUIET_REFERENCE = 23_000_000
 
 MIXED = """format: hp67-card 1
 title: mixed instructions
@@ -109,7 +113,7 @@ def _sweep(jobs: int = 1) -> int:
     return bench_sweep(1000, jobs)
 
 
-def reference_loop(n: int = 1_000_000) -> int:
+def reference_loop(n: int = 200_000) -> int:
     """The fixed pure-Python yardstick: ``n`` passes of a small integer loop."""
     s = 0
     for i in range(n):
@@ -127,54 +131,64 @@ def measure(fn: Callable[[], int], repeat: int) -> tuple[int, float]:
     return steps, statistics.median(times)
 
 
-def _rate_target(minimum: float, rate: float) -> str:
-    return f"target >= {minimum:,.0f}/s: {'met' if rate >= minimum else 'NOT met'}"
+def _rate_target(minimum: float, rate: float, ref: float) -> str:
+    quiet = rate * QUIET_REFERENCE / ref
+    return f"target >= {minimum:,.0f}/s: {'met' if quiet >= minimum else 'NOT met'} ({quiet:,.0f}/s quiet)"
 
 
-def _time_target(limit: float, t: float) -> str:
-    return f"target <= {limit * 1000:,.0f} ms: {'met' if t <= limit else 'NOT met'}"
+def _time_target(limit: float, t: float, ref: float) -> str:
+    quiet = t * ref / QUIET_REFERENCE
+    return f"target <= {limit * 1000:,.0f} ms: {'met' if quiet <= limit else 'NOT met'} ({quiet * 1000:,.0f} ms quiet)"
 
 
 def run(quick: bool = False, out=sys.stdout) -> list[tuple[str, int, float]]:
     rep = 1 if quick else 5
     rows: list[tuple[str, int, float]] = []
-    n_ref, t_ref = measure(reference_loop, 3 if quick else 7)
-    ref = n_ref / t_ref
+    refs: list[float] = []
 
-    def show(name: str, steps: int, t: float, target: str = "") -> float:
+    def reference() -> float:
+        """The reference loop's speed now (measured beside every workload)."""
+        n_ref, t_ref = measure(reference_loop, 5)
+        refs.append(n_ref / t_ref)
+        return refs[-1]
+
+    def show(name: str, steps: int, t: float, target: Callable[[float, float], str] | None = None) -> None:
         rate = steps / t if t else float("inf")
-        out.write(f"{name:<34s} {steps:>10,d} {t * 1000:>10.1f} ms {rate:>12,.0f} /s {rate / ref:>8.4f}  {target}\n")
+        ref = (refs[-1] + reference()) / 2  # before and after the workload
+        note = target(rate, t, ref) if target is not None else ""
+        out.write(f"{name:<36s} {steps:>9,d} {t * 1000:>9.1f} ms {rate:>11,.0f} /s {rate / ref:>7.4f}  {note}\n")
         out.flush()
         rows.append((name, steps, t))
-        return rate
 
     out.write(f"hp67 bench  (Python {platform.python_version()}, {platform.machine()}, "
               f"{platform.processor() or platform.system()}; median of {rep})\n")
-    out.write(f"reference loop: {ref:,.0f} passes/s; 'norm.' = steps/s divided by that\n")
-    out.write(f"{'workload':<34s} {'steps':>10s} {'wall':>13s} {'steps/s':>15s} {'norm.':>8s}\n")
+    out.write(f"reference loop (measured before and after each workload): {reference():,.0f} passes/s; "
+              "'norm.' = steps/s divided by it\n")
+    out.write(f"{'workload':<36s} {'steps':>9s} {'wall':>12s} {'steps/s':>14s} {'norm.':>7s}  "
+              "target (judged at the speed of a quiet machine)\n")
     n = 200_000 if not quick else 20_000
     s, t = measure(_program_run(LOOP, n), rep)
-    rate = s / t
-    show("tight loop (LBL A 1 + DSZ GTO A)", s, t, _rate_target(10 * MICROCODE_TIGHT, rate) + " (10x microcode)")
+    show("tight loop (LBL A 1 + DSZ GTO A)", s, t,
+         lambda rate, t, ref: "10x microcode, " + _rate_target(10 * MICROCODE_TIGHT, rate, ref))
     s, t = measure(_program_run(FUNCTIONS, 2000 if not quick else 500), rep)
-    rate = s / t
     show("function loop (1/x SIN COS √x LN eˣ)", s, t,
-         _rate_target(3 * MICROCODE_FUNCTIONS, rate) + " (3x microcode)")
+         lambda rate, t, ref: "3x microcode, " + _rate_target(3 * MICROCODE_FUNCTIONS, rate, ref))
     s, t = measure(_program_run(MIXED, n // 4, _mixed_setup), rep)
     show("mixed (SIN LN STO+ (i) x≷I)", s, t)
     s, t = measure(_appendix_g, rep)
-    show("appendix G replay (all cases)", s, t, _time_target(0.05, t))
+    show("appendix G replay (all cases)", s, t, lambda rate, t, ref: _time_target(0.05, t, ref))
     try:
         s, t = measure(_sweep, 1 if quick else 3)
-        show("1,000-point longitudinal sweep", s, t, _time_target(1.0, t) + " (one process)")
+        show("1,000-point longitudinal sweep", s, t,
+             lambda rate, t, ref: "one process, " + _time_target(1.0, t, ref))
         jobs = cores()
         if jobs > 1:
             s, t = measure(lambda: _sweep(jobs), 1 if quick else 3)
             show(f"  the same, --jobs {jobs}", s, t)
     except ImportError:
         out.write("1,000-point longitudinal sweep     (procedures not available)\n")
-    out.write(f"(microcode: {MICROCODE_TIGHT:,} and {MICROCODE_FUNCTIONS:,} steps/s on the two loops, "
-              "quiet machine; targets are for an idle machine)\n")
+    out.write(f"microcode: {MICROCODE_TIGHT:,} and {MICROCODE_FUNCTIONS:,} steps/s on the two loops; "
+              f"a quiet machine runs the reference loop at {QUIET_REFERENCE:,} passes/s\n")
     out.write("\ncost growth of the tight loop (steps -> time, time per step)\n")
     sizes = (10**5, 10**6) if quick else (10**5, 10**6, 10**7)
     for total in sizes:
