@@ -18,6 +18,7 @@ from oldpath import explog as OE
 from oldpath import hms as OH
 from oldpath import internal as OW
 from oldpath import trig as OT
+from test_firmware_forms import values
 
 from hp67 import explog, hms, trig
 from hp67 import internal as W
@@ -31,16 +32,6 @@ EDGY13 = st.one_of(MANT13, st.sampled_from([10**12, 10**13 - 1, 5 * 10**12, 3162
 MODES = st.sampled_from(["DEG", "GRD", "RAD"])
 #: More draws than the default profile; HP67_FUZZ=long raises it to the long profile.
 MANY = settings(max_examples=max(300, settings().max_examples))
-
-
-@st.composite
-def values(draw, lo=-99, hi=99):
-    """A nonzero HP-67 value: 1 to 10 digits, exponent lo..hi, either sign."""
-    digits = draw(st.integers(min_value=1, max_value=10))
-    m = draw(st.integers(min_value=10 ** (digits - 1), max_value=10**digits - 1))
-    e = draw(st.integers(min_value=lo, max_value=hi))
-    v = Decimal(m).scaleb(e - digits + 1)
-    return -v if draw(st.booleans()) else v
 
 
 #: Angles: mostly the magnitudes programs use, sometimes anything in range.
