@@ -38,7 +38,7 @@ from . import card as cardmod
 from . import tn2129 as tn
 from .errors import InputError
 from .keyboard import Calculator
-from .parallel import run_points
+from .parallel import check_jobs, run_points
 from .paths import cards_dir
 from .runner import load_into, parse_assignment, store
 from .state import REG_INDEX
@@ -337,6 +337,7 @@ def format_text(rep: dict) -> str:
 
 def cmd(args: argparse.Namespace) -> int:
     cases = ["140", "200"] if args.case == "both" else [str(args.case)]
+    jobs = check_jobs(getattr(args, "jobs", 1))  # a bad --jobs before any work
     files = None
     if getattr(args, "plot", None):
         try:
@@ -348,7 +349,7 @@ def cmd(args: argparse.Namespace) -> int:
             raise InputError(f"cannot write the figures ({e.strerror or e})",
                              file=str(e.filename or args.plot)) from None
     try:
-        reports = run_points(run_case, cases, getattr(args, "jobs", 1))
+        reports = run_points(run_case, cases, jobs)
     except KeyError as e:
         raise InputError(str(e.args[0]) if e.args else "unknown case") from None
     except (OSError, ValueError) as e:  # programs/tn2129.toml missing or unreadable
