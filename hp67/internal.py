@@ -20,17 +20,20 @@ thousands of random operands — docs/number-model.md):
 
 from __future__ import annotations
 
-from decimal import Decimal
+from decimal import Context, Decimal
 from math import isqrt
 
 TOP = 10**12  # the first mantissa digit
 WORD = 10**14  # a register holds 14 digits
+#: Shifts by a power of ten, exact whatever the thread's decimal context says.
+_EXACT = Context(prec=40, Emax=999999, Emin=-999999, traps=[])
+_scaleb = _EXACT.scaleb
 
 
 def wide(x: Decimal) -> tuple[int, int, int]:
     """(sign, m, e) of a nonzero 10-digit value, m with three zero guard digits."""
     e = x.adjusted()
-    m = int(x.scaleb(12 - e))  # exact: a register holds at most 10 digits
+    m = int(_scaleb(x, 12 - e))  # exact: a register holds at most 10 digits
     return (1, -m, e) if m < 0 else (0, m, e)
 
 
@@ -57,8 +60,8 @@ def result(sign: int, m: int, e: int) -> Decimal:
     m += m % 1000
     if m >= 10 * TOP:
         m, e = TOP, e + 1
-    v = Decimal(m // 1000).scaleb(e - 9)
-    return -v if sign else v
+    v = _scaleb(Decimal(m // 1000), e - 9)
+    return v.copy_negate() if sign else v
 
 
 def divide(a: int, b: int) -> tuple[int, int]:
