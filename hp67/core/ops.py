@@ -301,7 +301,7 @@ def op_dsz(m: State, r: int | None) -> int | None:
     k = I_REG if r is None else indirect(m)
     v = N.sub(m.regs[k], ONE)
     m.regs[k] = v
-    return SKIP if abs(v) < ONE else None
+    return SKIP if not v or v.adjusted() < 0 else None
 
 
 def op_isz(m: State, r: int | None) -> int | None:
@@ -309,7 +309,7 @@ def op_isz(m: State, r: int | None) -> int | None:
     k = I_REG if r is None else indirect(m)
     v = N.add(m.regs[k], ONE)
     m.regs[k] = v
-    return SKIP if abs(v) < ONE else None
+    return SKIP if not v or v.adjusted() < 0 else None
 
 
 # --- statistics -------------------------------------------------------------

@@ -11,7 +11,7 @@ VECTORS = Path(__file__).resolve().parents[1] / "vectors"
 
 # Any vector known to differ from the firmware would be listed here as a strict
 # xfail naming the function responsible, so a fix shows at once.  Since hp67
-# follows the firmware's own function algorithms (hp67/internal.py, hms.py,
+# follows the firmware's own function algorithms (hp67/core/internal.py, hms.py,
 # trig.py, explog.py) the list is empty.
 #: Vectors known to differ from the firmware, as strict xfails (none left).
 KNOWN_LAST_DIGIT: dict[str, str] = {}

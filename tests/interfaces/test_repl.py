@@ -296,7 +296,7 @@ def test_merge_program_card_after_the_current_step(tmp_path):
 def test_merge_data_card_keeps_other_registers(tmp_path):
     f = tmp_path / "d.hp67"
     f.write_text("format: hp67-data 1\nR1 = 5\n")
-    # handbook: a merged data card loads registers 0 .. int(|I|) only (hp67/cardreader.py)
+    # handbook: a merged data card loads registers 0 .. int(|I|) only (hp67/cards/cardreader.py)
     r, _ = session(["3 STO 2", "7 STO 0", "1 ST I", f"merge {f}"])
     assert r.calc.m.regs[1] == 5 and r.calc.m.regs[2] == 3
     assert r.calc.m.regs[0] == 7  # not on the card: kept
