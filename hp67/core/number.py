@@ -3,7 +3,9 @@
 Every value the machine holds is a :class:`decimal.Decimal` already rounded to
 10 significant digits, half away from zero, and inside the range.  Results
 that overflow become +-9.999999999E99 and results below 1E-99 in magnitude
-become 0, with no Error (facts sheet section 3.2).  Zero is never negative.
+become 0, with no Error (facts sheet section 3.2).  Zero is never negative,
+with one firmware exception: x-bar leaves -0 in Y (:data:`NEG_ZERO`, docs/edges.md
+"A zero with a minus sign"); X is always a plain zero (:func:`plain`).
 
 Arithmetic and functions follow the firmware's own algorithms, which are not
 correctly rounded: + and - cut the smaller operand to three guard digits
@@ -40,6 +42,9 @@ CTX10 = decimal.Context(prec=10, rounding=ROUND_HALF_UP, Emax=999999, Emin=-9999
 CTX_HI = decimal.Context(prec=34, rounding=ROUND_HALF_UP, Emax=999999, Emin=-999999, traps=[])
 
 PI = D("3.141592654")  # the pi key
+#: The firmware's zero with a minus sign: sign digit 9, mantissa 0.  Only x-bar
+#: makes one (Y = 0 / n with n < 0); it can travel to Z and T, never into X.
+NEG_ZERO = D("-0")
 
 _plus10 = CTX10.plus
 _add = CTX10.add
@@ -68,6 +73,11 @@ class _Overflow:
 
 
 OVERFLOW = _Overflow()
+
+
+def plain(v: Decimal) -> Decimal:
+    """``v`` with a zero's sign dropped: what the firmware leaves in X after every key."""
+    return ZERO if not v else v
 
 
 def in_range(v: Decimal) -> tuple[Decimal, bool]:
@@ -260,8 +270,16 @@ def reciprocal(x: Decimal) -> Decimal:
 
 
 def power(y: Decimal, x: Decimal) -> Decimal:
-    """y^x (y in Y, x in X)."""
+    """y^x (y in Y, x in X).
+
+    A -0 in Y is a negative base to the firmware (its zero test looks at the
+    sign digit too): a non-integer x is an Error.  With an integer x the
+    firmware goes on to ln 0 and its divide never ends (the calculator hangs);
+    hp67 gives the +0 result there instead.
+    """
     if not y:
+        if y.is_signed() and not is_integer(x):
+            raise CalcError("negative base (-0) with a non-integer power")
         if x <= 0:
             raise CalcError("zero to a power <= 0")
         return ZERO
@@ -350,7 +368,7 @@ def _radius(x: Decimal, y: Decimal) -> Decimal:
 def to_polar(x: Decimal, y: Decimal, mode: str) -> tuple[Decimal, Decimal]:
     """->P: (x, y) to (r, theta), theta in (-180, 180]."""
     if not x and not y:
-        return ZERO, ZERO
+        return ZERO, y  # theta is Y itself, a -0 included
     r = _radius(x, y)
     if not x:  # straight up or down
         th = clamp(T.arcsin(ONE, mode))

@@ -145,17 +145,19 @@ def op_clx(m: State, _arg: Any) -> None:
 
 def op_swap(m: State, _arg: Any) -> None:
     """x<>y."""
-    m.x, m.y = m.y, m.x
+    # A -0 from Y arrives in X as a plain zero: every key leaves the firmware
+    # through a routine that clears a zero X's sign (docs/edges.md).
+    m.x, m.y = N.plain(m.y), m.x
 
 
 def op_roll_down(m: State, _arg: Any) -> None:
     """R-down: X <- Y <- Z <- T <- X."""
-    m.x, m.y, m.z, m.t = m.y, m.z, m.t, m.x
+    m.x, m.y, m.z, m.t = N.plain(m.y), m.z, m.t, m.x
 
 
 def op_roll_up(m: State, _arg: Any) -> None:
     """R-up: X -> Y -> Z -> T -> X."""
-    m.x, m.y, m.z, m.t = m.t, m.x, m.y, m.z
+    m.x, m.y, m.z, m.t = N.plain(m.t), m.x, m.y, m.z
 
 
 def op_lastx(m: State, _arg: Any) -> None:
@@ -346,12 +348,19 @@ def op_sigma_minus(m: State, _arg: Any) -> None:
 
 
 def op_mean(m: State, _arg: Any) -> None:
-    """x-bar: X <- sum x / n, Y <- sum y / n (no lift)."""
+    """x-bar: X <- sum x / n, Y <- sum y / n (no lift).
+
+    The firmware's quotient carries the sign of Σy·n even when it is zero, and
+    only X goes through the exit that clears a zero's sign: with Σy = 0 and
+    n < 0, Y is -0 (docs/edges.md, vector r2-chaos-0908).
+    """
     r = m.regs
     n = r[19]
     if not n:
         raise CalcError("mean with n = 0")
     mx, my = N.div(r[14], n), N.div(r[16], n)
+    if not r[16] and n < 0:
+        my = N.NEG_ZERO
     m.lastx = m.x
     m.x, m.y = mx, my
 
@@ -418,8 +427,10 @@ _TESTS: dict[str, Callable[[Decimal, Decimal], bool]] = {
     "x≠0": lambda x, y: x != 0,
     "x<0": lambda x, y: x < 0,
     "x>0": lambda x, y: x > 0,
-    "x=y": lambda x, y: x == y,
-    "x≠y": lambda x, y: x != y,
+    # x=y compares the registers digit for digit, sign digit included, so a
+    # -0 in Y is not equal to 0; x≤y and x>y compare values (-0 = 0).
+    "x=y": lambda x, y: x == y and x.is_signed() == y.is_signed(),
+    "x≠y": lambda x, y: x != y or x.is_signed() != y.is_signed(),
     "x≤y": lambda x, y: x <= y,
     "x>y": lambda x, y: x > y,
 }
@@ -539,6 +550,7 @@ def op_show_x(m: State, _arg: Any) -> None:
 def op_stk(m: State, _arg: Any) -> None:
     """STK: list the stack (HP-97 print), continue."""
     for v in (m.t, m.z, m.y, m.x):
+        v = N.plain(v)  # a -0 in Y, Z or T is listed as the 0 it displays as
         m.show(TapeItem("STK", v, disp.format_value(v, m.fmt, m.digits), m.cur))
 
 

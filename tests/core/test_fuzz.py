@@ -58,14 +58,19 @@ CARDS = [cardmod.parse(t, p.name) for t, p in zip(CARD_TEXTS, CARD_FILES, strict
 MIN = Decimal("1E-99")
 
 
-def bad_number(v: object) -> str | None:
-    """Why ``v`` is not a value an HP-67 can hold (None when it is one)."""
+def bad_number(v: object, minus_zero: bool = False) -> str | None:
+    """Why ``v`` is not a value an HP-67 can hold (None when it is one).
+
+    A zero with a minus sign is allowed only where ``minus_zero`` says so: in
+    Y, Z and T, where x-bar's -0 can travel (docs/edges.md); never in X,
+    LAST X, a register or on the tape.
+    """
     if not isinstance(v, Decimal):
         return f"not a Decimal: {v!r}"
     if not v.is_finite():
         return f"not finite: {v!r}"
     if v.is_zero():
-        return "negative zero" if v.is_signed() else None
+        return "negative zero" if v.is_signed() and not minus_zero else None
     a = abs(v)
     if a > N.MAX:
         return f"beyond 9.999999999E99: {v!r}"
@@ -88,7 +93,7 @@ def check_machine(m: Machine) -> None:
     """Every number the machine holds is valid; the pointers are in range."""
     problems = []
     for name, v in (("X", m.x), ("Y", m.y), ("Z", m.z), ("T", m.t), ("LAST X", m.lastx)):
-        why = bad_number(v)
+        why = bad_number(v, minus_zero=name in ("Y", "Z", "T"))
         if why:
             problems.append(f"{name}: {why}")
     assert len(m.regs) == 26

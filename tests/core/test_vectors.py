@@ -16,13 +16,9 @@ VECTORS = Path(__file__).resolve().parents[1] / "vectors"
 #: Vectors known to differ from the firmware, as strict xfails (none left).
 KNOWN_LAST_DIGIT: dict[str, str] = {}
 
-#: x-bar with n < 0, then yˣ with a non-integer x, is an Error on the firmware (with
-#: y = +0 it is 0): apparently a zero with a minus sign, from 0 ÷ −1 or from Σ−.
-#: No section of the sheet covers it; docs/edges.md gives the two rules that fit.
-UNEXPLAINED = ("r2-chaos-0908",)
-PENDING: dict[str, str] = {
-    **{i: "x-bar with n < 0, then y^x: a signed zero? (no facts section)" for i in UNEXPLAINED},
-}
+#: Vectors no rule explains yet, as strict xfails (none left: r2-chaos-0908 was
+#: the -0 that x-bar leaves in Y, docs/edges.md "A zero with a minus sign").
+PENDING: dict[str, str] = {}
 
 
 def _all():
