@@ -342,8 +342,9 @@ def percent_change(y: Decimal, x: Decimal) -> Decimal:
     """%CH: 100 (x - y) / y."""
     if not y:
         raise CalcError("percent change from zero")
-    # The firmware rounds the difference to 10 digits first (vector prog-rand-0078).
-    return mul(div(sub(x, y), y), D(100))
+    # The firmware rounds the difference to 10 digits first (vector prog-rand-0078)
+    # but keeps its exponent wide: no overflow or underflow before the division.
+    return mul(div(firmware_sub(x, y), y), D(100))
 
 
 # --- angles -----------------------------------------------------------------

@@ -246,3 +246,24 @@ def test_sdev_of_saturated_sums_is_finite():
     c = calc("9 EEX 9 9 ENTER SIGMA+ 1 CHS ENTER SIGMA+ g SIGMA+")  # edge-sdev-huge99
     assert (c.m.x, c.m.y) == (D("6.363961031E99"), D("6.363961031E99"))
     assert c.display() == " 6.363961031 99"
+
+
+# --- %CH beyond the range (docs/edges.md) ---------------------------------------------
+# Expected values come from the HP-67 firmware traced on the ROM (a differential run,
+# not a public vector).
+
+
+def test_percent_change_difference_keeps_wide_exponent_overflow():
+    c = calc("9 . 9 9 9 9 9 9 9 9 9 EEX 9 9 ENTER CHS g 0")
+    assert stack(c)[0] == D("-200")
+    assert c.m.lastx == -MAX and c.m.y == MAX
+
+
+@pytest.mark.parametrize(("y", "x", "want"), [
+    ("1 . 0 0 0 0 0 0 0 0 1", "1", "-9.99999999E-8"),
+    ("1", "1 . 0 0 0 0 0 0 0 0 1", "1E-7"),
+    ("1 . 0 0 0 0 0 0 0 5", "1", "-4.99999975E-6"),
+])
+def test_percent_change_difference_keeps_wide_exponent_underflow(y, x, want):
+    c = calc(f"{y} EEX 9 9 CHS ENTER {x} EEX 9 9 CHS g 0")
+    assert c.m.x == D(want)
