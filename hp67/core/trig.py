@@ -322,7 +322,13 @@ def polar_angle(x: Decimal, y: Decimal, mode: str) -> Decimal:
     sy, my, ey = W.wide(y)
     sx, mx, ex = W.wide(x)
     q, shift = W.divide(my, mx)
-    m, e = _atan_positive(q, ey - ex + shift, False)
+    if ey - ex + shift < -99:
+        # y/x underflows to a plain zero, losing y's sign: θ is 0 or +180°.
+        if not sx:
+            return Decimal(0)
+        sy, m, e = 0, 0, 0
+    else:
+        m, e = _atan_positive(q, ey - ex + shift, False)
     if sx:  # left half-plane: π − atan |y/x|
         m, e = W.normal(2 * HALF_PI - W.fixed12(m, e), 0)
     return _in_mode(sy, m, e, mode)

@@ -267,3 +267,23 @@ def test_percent_change_difference_keeps_wide_exponent_overflow():
 def test_percent_change_difference_keeps_wide_exponent_underflow(y, x, want):
     c = calc(f"{y} EEX 9 9 CHS ENTER {x} EEX 9 9 CHS g 0")
     assert c.m.x == D(want)
+
+
+# --- ->P when y/x underflows (docs/edges.md) ------------------------------------------
+# Expected values come from the HP-67 firmware traced on the ROM (a differential run,
+# not a public vector).
+
+
+@pytest.mark.parametrize(("mode", "y", "x", "r", "theta"), [
+    ("", "2 CHS EEX 5 0 CHS", "9 CHS EEX 4 8", "9E48", "-180"),
+    ("", "2 CHS EEX 5 0 CHS", "9 CHS EEX 4 9", "9E49", "180"),
+    ("h CHS", "2 CHS EEX 5 0 CHS", "9 CHS EEX 4 9", "9E49", "3.141592654"),
+    ("h EEX", "2 CHS EEX 5 0 CHS", "9 CHS EEX 4 9", "9E49", "200"),
+    ("", "2 CHS EEX 5 0 CHS", "9 EEX 4 8", "9E48", "-1.273239545E-97"),
+    ("", "2 CHS EEX 5 0 CHS", "9 EEX 4 9", "9E49", "0"),
+    ("", "1 CHS EEX 9 9 CHS", "1 . 0 0 0 0 0 0 0 0 1", "1.000000001", "0"),
+    ("", "1 CHS EEX 9 9 CHS", "1", "1", "-5.729577951E-98"),
+])
+def test_to_polar_angle_when_y_over_x_underflows(mode, y, x, r, theta):
+    c = calc(f"{mode} {y} ENTER {x} g 1".strip())
+    assert (c.m.x, c.m.y) == (D(r), D(theta))
