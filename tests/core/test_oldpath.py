@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from decimal import Decimal
 
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from oldpath import explog as OE
 from oldpath import hms as OH
@@ -146,6 +146,8 @@ def test_arcsin_arccos(u, mode):
 @MANY
 @given(FINITE, FINITE, MODES)
 def test_polar_angle(x, y, mode):
+    # The old path predates the rule for a y/x below 1E-99 (docs/edges.md, →P).
+    assume(y.adjusted() - x.adjusted() >= -98)
     same(trig.polar_angle(x, y, mode), OT.polar_angle(x, y, mode))
 
 
