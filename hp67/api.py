@@ -14,7 +14,7 @@ from pathlib import Path
 
 from .cards import card as _card
 from .cards.paths import find_card
-from .cards.runner import load_data, load_into
+from .cards.runner import STACK_NAMES, load_data, load_into, store
 from .core import keyboard as _keyboard
 from .core.errors import CardError, InputError
 from .core.number import num
@@ -114,12 +114,10 @@ class Calculator(_keyboard.Calculator):
 
     def store(self, name: str, value: Decimal | int | str) -> None:
         """Put a value in a register (R0..I) or in X, Y, Z, T, rounded to 10 digits."""
-        v = _value(value, name)
-        key = name.upper() if len(name) == 1 else name.upper()
-        if key in ("X", "Y", "Z", "T"):
-            setattr(self.m, key.lower(), v)
-        else:
-            self.m.regs[_reg_index(name)] = v
+        key = name.upper()
+        if key not in STACK_NAMES:
+            _reg_index(key)  # a clear message for an unknown register
+        store(self, key, _value(value, name))
 
     def load(self, card: Card | DataCard | str | Path) -> None:
         """Put a card in: a program card loads its steps and the modes it records,
@@ -167,7 +165,7 @@ class Calculator(_keyboard.Calculator):
 
 
 def _reg_index(name: str) -> int:
-    key = name.upper() if len(name) == 1 else name.upper()
+    key = name.upper()
     if key not in REG_INDEX:
         raise InputError(f"unknown register {name!r} (R0-R9, S0-S9, A-E, I)")
     return REG_INDEX[key]

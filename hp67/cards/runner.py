@@ -43,7 +43,7 @@ def parse_assignment(text: str) -> tuple[str, Decimal]:
     if "=" not in text:
         raise InputError(f"bad --set {text!r}: expected REG=VALUE, e.g. R0=1.5")
     name, value = (p.strip() for p in text.split("=", 1))
-    key = name.upper() if name.upper() in STACK_NAMES or len(name) == 1 else name.upper()
+    key = name.upper()
     if key not in REG_INDEX and key not in STACK_NAMES:
         raise InputError(f"bad --set {text!r}: unknown register {name!r} "
                          "(R0-R9, S0-S9, A-E, I, or X Y Z T)")

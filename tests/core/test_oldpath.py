@@ -11,11 +11,11 @@ vectors (tests/core/test_vectors.py) pin both to the firmware.
 from __future__ import annotations
 
 from decimal import Decimal
+from unittest import mock
 
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from oldpath import explog as OE
-from oldpath import hms as OH
 from oldpath import internal as OW
 from oldpath import trig as OT
 from test_firmware_forms import values
@@ -177,9 +177,13 @@ def test_power(y, x):
 @MANY
 @given(FINITE, FINITE)
 def test_hours(y, x):
-    same(hms.to_hours(x), OH.to_hours(x))
-    same(hms.to_hms(x), OH.to_hms(x))
-    same(hms.hms_add(y, x), OH.hms_add(y, x))
+    # hms.py itself did not change; only the internal arithmetic under it did, so
+    # the old path is hms.py running on the frozen internal module.
+    new = hms.to_hours(x), hms.to_hms(x), hms.hms_add(y, x)
+    with mock.patch.object(hms, "W", OW):
+        old = hms.to_hours(x), hms.to_hms(x), hms.hms_add(y, x)
+    for a, b in zip(new, old, strict=True):
+        same(a, b)
 
 
 def test_the_strategies_reach_every_path():
